@@ -1,0 +1,6 @@
+//! The light models: what a light *is*, and what it computes once when it
+//! is built.
+
+pub(crate) mod profile;
+pub(crate) mod spot;
+mod vector;
