@@ -35,8 +35,9 @@ const POVRAY_COLOUR_SLACK: f64 = 4.0 / (1u64 << 25) as f64;
 /// the absolute error of the attenuation (which is at most 1):
 /// - cos θ and the versine 1 − cos θ of a point carry a few (≤ 4) rounding
 ///   errors of 2^-24 relative; the smoothstep's slope is at most 1.5 and the
-///   band's versine ratio v_F / (v_F − v_R) at most 2 in these fixtures:
-///   1.5 · 2 · 4 · 2^-24 ≈ 7.2e-7;
+///   band's versine ratio v_F / (v_F − v_R) at most 3.6 in these fixtures
+///   (radius 70, falloff 85; 1.9 or less in the others):
+///   1.5 · 3.6 · 4 · 2^-24 ≈ 1.3e-6;
 /// - tightness t turns a relative error δ of cos θ into t·δ·cos^t θ; for
 ///   the largest fixture tightness, 50, and δ = 2^-25 (cos θ rounded to f32)
 ///   that is ≤ 1.5e-6, plus a few ulps from the power itself;
@@ -44,7 +45,7 @@ const POVRAY_COLOUR_SLACK: f64 = 4.0 / (1u64 << 25) as f64;
 ///   relative, well below both; points, locations and targets are exact
 ///   in f32 (checked by `vec3`).
 ///
-/// The sum, about 2.5e-6, is rounded up to 2^-18 ≈ 3.8e-6, a quarter step.
+/// The sum, about 3e-6, is rounded up to 2^-18 ≈ 3.8e-6, a quarter step.
 const F32_SLACK: f64 = 1.0 / (1u64 << 18) as f64;
 /// N·L is recorded in the fixtures with 17 significant digits; recomputing
 /// it from the header's normal and location must agree to a few f64 ulps.
@@ -109,9 +110,10 @@ struct Case {
     rows: Vec<Row>,
 }
 
-impl Case {
-    fn pixel_value(row: &Row) -> f64 {
-        f64::from(row.pixel) * STEP
+impl Row {
+    /// The pixel as POV-Ray's output value in [0, 1].
+    fn value(&self) -> f64 {
+        f64::from(self.pixel) * STEP
     }
 }
 
@@ -339,9 +341,10 @@ fn check_all(what: &str, cases: &[Case], tolerance: f64, attenuation: impl Fn(us
         for row in &case.rows {
             let ours = attenuation(index, row);
             let predicted = case.color * ours * row.n_dot_l;
-            let deviation = (predicted - Case::pixel_value(row)).abs();
+            let deviation = (predicted - row.value()).abs();
             worst = worst.max(deviation);
-            if !(deviation <= tolerance) {
+            // A NaN attenuation must fail too.
+            if deviation.is_nan() || deviation > tolerance {
                 failures.push(format!(
                     "{}: point {:?}: attenuation {ours:.9}, predicted pixel {:.3}, \
                      POV-Ray {}, off by {:.3} steps",
