@@ -23,6 +23,7 @@ use crate::real::Real;
 /// assert_eq!(smoothstep(2.0, 2.0, 2.0), 1.0);
 /// ```
 #[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // the negations are what route NaN
 pub fn smoothstep<T: Real>(edge0: T, edge1: T, x: T) -> T {
     // Written as negated comparisons so that NaN falls into a defined case.
     if !(x >= edge0) {
