@@ -4,10 +4,10 @@
 
 use core::arch::x86_64::*;
 
-use super::{x86_entry_points, x86_lanes};
 use crate::batch::lanes::powi_chain;
+use crate::batch::simd::{simd_entry_points, simd_lanes};
 
-x86_lanes! {
+simd_lanes! {
     F32x8(__m256): f32, 8 lanes, mask __m256;
     splat _mm256_set1_ps, load _mm256_loadu_ps, store _mm256_storeu_ps,
     add _mm256_add_ps, sub _mm256_sub_ps, mul _mm256_mul_ps, div _mm256_div_ps,
@@ -40,7 +40,7 @@ x86_lanes! {
     };
 }
 
-x86_lanes! {
+simd_lanes! {
     F64x4(__m256d): f64, 4 lanes, mask __m256d;
     splat _mm256_set1_pd, load _mm256_loadu_pd, store _mm256_storeu_pd,
     add _mm256_add_pd, sub _mm256_sub_pd, mul _mm256_mul_pd, div _mm256_div_pd,
@@ -69,4 +69,4 @@ x86_lanes! {
     };
 }
 
-x86_entry_points!("avx2,fma", super::has_avx2_fma(), F32x8, F64x4);
+simd_entry_points!("avx2,fma", super::has_avx2_fma(), F32x8, F64x4);

@@ -4,10 +4,10 @@
 
 use core::arch::x86_64::*;
 
-use super::{x86_entry_points, x86_lanes};
 use crate::batch::lanes::powi_chain;
+use crate::batch::simd::{simd_entry_points, simd_lanes};
 
-x86_lanes! {
+simd_lanes! {
     F32x16(__m512): f32, 16 lanes, mask __mmask16;
     splat _mm512_set1_ps, load _mm512_loadu_ps, store _mm512_storeu_ps,
     add _mm512_add_ps, sub _mm512_sub_ps, mul _mm512_mul_ps, div _mm512_div_ps,
@@ -34,7 +34,7 @@ x86_lanes! {
     };
 }
 
-x86_lanes! {
+simd_lanes! {
     F64x8(__m512d): f64, 8 lanes, mask __mmask8;
     splat _mm512_set1_pd, load _mm512_loadu_pd, store _mm512_storeu_pd,
     add _mm512_add_pd, sub _mm512_sub_pd, mul _mm512_mul_pd, div _mm512_div_pd,
@@ -50,4 +50,4 @@ x86_lanes! {
     pow2i |n| _mm512_scalef_pd(_mm512_set1_pd(1.0), n);
 }
 
-x86_entry_points!("avx512f", super::has_avx512(), F32x16, F64x8);
+simd_entry_points!("avx512f", super::has_avx512(), F32x16, F64x8);

@@ -6,10 +6,10 @@
 
 use core::arch::x86_64::*;
 
-use super::{x86_entry_points, x86_lanes};
 use crate::batch::lanes::powi_chain;
+use crate::batch::simd::{simd_entry_points, simd_lanes};
 
-x86_lanes! {
+simd_lanes! {
     F32x4(__m128): f32, 4 lanes, mask __m128;
     splat _mm_set1_ps, load _mm_loadu_ps, store _mm_storeu_ps,
     add _mm_add_ps, sub _mm_sub_ps, mul _mm_mul_ps, div _mm_div_ps,
@@ -42,7 +42,7 @@ x86_lanes! {
     };
 }
 
-x86_lanes! {
+simd_lanes! {
     F64x2(__m128d): f64, 2 lanes, mask __m128d;
     splat _mm_set1_pd, load _mm_loadu_pd, store _mm_storeu_pd,
     add _mm_add_pd, sub _mm_sub_pd, mul _mm_mul_pd, div _mm_div_pd,
@@ -71,4 +71,4 @@ x86_lanes! {
     };
 }
 
-x86_entry_points!("sse2", true, F32x4, F64x2);
+simd_entry_points!("sse2", true, F32x4, F64x2);
