@@ -1,0 +1,280 @@
+//! The pictures of the README: POV-Ray's four spotlight intensity figures
+//! redrawn from the crate, plus an oblique spot rendered on a plane.
+//!
+//! ```text
+//! cargo run --release --example figures [-- OUT_DIR]
+//! ```
+//!
+//! Writes into `OUT_DIR` (default `figures/`, created if needed) and prints
+//! each file's path:
+//!
+//! - `fig1_fixed_falloff.svg` … `fig4_radius_past_90.svg`: the intensity
+//!   multiplier against the angle from the axis, as in the figures of the
+//!   POV-Ray 3.6 reference, section 2.4.7.2 "Spotlights", evaluated with
+//!   [`DSpotLight::intensity`] at points at known angles.
+//! - `fig5_radius0_falloff90.svg`: the documentation's advice "use radius 0
+//!   falloff 90" for a tightness-only spot, as POV-Ray actually renders it
+//!   (the smooth band still multiplies `cos^t`).
+//! - `oblique_spot.png`: a spotlight (radius 20°, falloff 30°, tightness 0)
+//!   6 units over the plane `z = 0`, its axis tilted 35° from the vertical,
+//!   so the lit area is an ellipse with a soft rim. Each pixel is the
+//!   attenuation times N·L (what POV-Ray draws on a white `diffuse 1`
+//!   plane) through a warm colour map, evaluated row by row with
+//!   [`SpotLight::intensity_batch`].
+//!
+//! The plots are SVG (`plotters`' SVG backend needs no fonts); the picture
+//! is PNG (`png` crate).
+
+use std::error::Error;
+use std::fs::{self, File};
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+use plotters::prelude::*;
+use spotlight::glam::{DVec3, Vec3};
+use spotlight::{DSpotLight, SpotLight};
+
+/// The output folder when none is given on the command line.
+const DEFAULT_OUT_DIR: &str = "figures";
+
+/// Samples per degree along each curve: about 2 pixels apart, so the hard
+/// edges (radius == falloff, the 90° cut) look vertical, and the polyline's
+/// whole-pixel coordinates don't show as steps.
+const SAMPLES_PER_DEGREE: u32 = 4;
+
+/// Plot size in pixels.
+const PLOT_SIZE: (u32, u32) = (800, 520);
+
+/// The top of the plots' intensity axis: a little headroom above 1.
+const Y_MAX: f64 = 1.05;
+
+/// One colour per series, in order (Tableau 10's first five: distinct in
+/// colour and lightness).
+const SERIES_COLOURS: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+];
+
+/// One plot: a title and a family of spotlights, each with its legend label.
+struct Figure {
+    file: &'static str,
+    title: &'static str,
+    /// The legend box's top left corner, in plot coordinates (degrees,
+    /// intensity): a place the curves leave empty.
+    legend: (f64, f64),
+    series: Vec<(String, DSpotLight)>,
+}
+
+/// A light at the origin shining along +z; [`point_at_angle`] gives the
+/// points it is evaluated at.
+fn light(radius: f64, falloff: f64, tightness: f64) -> Result<DSpotLight, spotlight::Error> {
+    DSpotLight::new(DVec3::ZERO, DVec3::Z, radius, falloff, tightness)
+}
+
+/// The unit point at `degrees` from +z in the xz plane. Written with the
+/// complement so that 90° gives `cos θ = 0` exactly (and the 90° cut
+/// shows), which `cos(90°.to_radians())` would miss by 6e-17.
+fn point_at_angle(degrees: f64) -> DVec3 {
+    let (cos, sin) = (90.0 - degrees).to_radians().sin_cos();
+    DVec3::new(sin, 0.0, cos)
+}
+
+/// The four figures of the documentation, then the "radius 0 falloff 90"
+/// one.
+fn figures() -> Result<Vec<Figure>, spotlight::Error> {
+    let tightnesses = [0.0, 1.0, 5.0, 10.0, 50.0];
+    let by_tightness = |radius: f64, falloff: f64| {
+        tightnesses
+            .iter()
+            .map(|&t| Ok((format!("tightness {t}"), light(radius, falloff, t)?)))
+            .collect::<Result<Vec<_>, spotlight::Error>>()
+    };
+    Ok(vec![
+        Figure {
+            file: "fig1_fixed_falloff.svg",
+            title: "Fixed falloff 45°, several radii (tightness 0)",
+            legend: (62.0, 0.95),
+            series: [0.0, 15.0, 30.0, 40.0, 45.0]
+                .iter()
+                .map(|&r| Ok((format!("radius {r}°"), light(r, 45.0, 0.0)?)))
+                .collect::<Result<_, spotlight::Error>>()?,
+        },
+        Figure {
+            file: "fig2_fixed_radius.svg",
+            title: "Fixed radius 45°, several falloffs (tightness 0)",
+            legend: (6.0, 0.85),
+            series: [45.0, 50.0, 60.0, 75.0, 90.0]
+                .iter()
+                .map(|&f| Ok((format!("falloff {f}°"), light(45.0, f, 0.0)?)))
+                .collect::<Result<_, spotlight::Error>>()?,
+        },
+        Figure {
+            file: "fig3_tightness.svg",
+            title: "Radius 30°, falloff 60°, several tightness values",
+            legend: (64.0, 0.95),
+            series: by_tightness(30.0, 60.0)?,
+        },
+        Figure {
+            // The documentation draws this with a "negative radius"; POV-Ray
+            // renders a negative radius like its absolute value, and skips
+            // the band only once the radius reaches 90°.
+            file: "fig4_radius_past_90.svg",
+            title: "Radius 95° (past 90°: only tightness matters)",
+            legend: (60.0, 0.92),
+            series: by_tightness(95.0, 90.0)?,
+        },
+        Figure {
+            file: "fig5_radius0_falloff90.svg",
+            title: "Radius 0°, falloff 90°: the band still applies",
+            legend: (64.0, 0.95),
+            series: by_tightness(0.0, 90.0)?,
+        },
+    ])
+}
+
+/// Draws one figure as an SVG at `path`.
+fn plot(figure: &Figure, path: &Path) -> Result<(), Box<dyn Error>> {
+    let root = SVGBackend::new(path, PLOT_SIZE).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(figure.title, ("sans-serif", 26))
+        .margin(16)
+        .x_label_area_size(56)
+        .y_label_area_size(72)
+        .build_cartesian_2d(0.0..90.0, 0.0..Y_MAX)?;
+    chart
+        .configure_mesh()
+        .x_desc("angle from the axis (degrees)")
+        .y_desc("intensity multiplier")
+        .axis_desc_style(("sans-serif", 20))
+        .label_style(("sans-serif", 16))
+        .x_labels(10)
+        .y_labels(11)
+        .x_label_formatter(&|degrees| format!("{degrees:.0}"))
+        .y_label_formatter(&|a| format!("{a:.1}"))
+        .light_line_style(TRANSPARENT)
+        .draw()?;
+
+    let samples = 90 * SAMPLES_PER_DEGREE;
+    for ((label, light), &colour) in figure.series.iter().zip(SERIES_COLOURS.iter().cycle()) {
+        let style = colour.stroke_width(2);
+        let curve = (0..=samples).map(|i| {
+            let degrees = f64::from(i) / f64::from(SAMPLES_PER_DEGREE);
+            (degrees, light.intensity(point_at_angle(degrees)))
+        });
+        chart
+            .draw_series(LineSeries::new(curve, style))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], style));
+    }
+    // The legend's position is in pixels from the plotting area's corner.
+    let area = chart.plotting_area();
+    let (corner, base) = (area.map_coordinate(&figure.legend), area.get_base_pixel());
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::Coordinate(
+            corner.0 - base.0,
+            corner.1 - base.1,
+        ))
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 18))
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+/// The rendered picture's size in pixels.
+const IMAGE_SIZE: (usize, usize) = (512, 384);
+/// Scene units per pixel on the plane.
+const UNITS_PER_PIXEL: f32 = 1.0 / 30.0;
+/// The plane point at the picture's left edge, centre row.
+const IMAGE_ORIGIN: (f32, f32) = (-6.0, 0.0);
+
+/// The warm colour map: `(value, [r, g, b])` stops, linear in between.
+const WARM: [(f32, [f32; 3]); 5] = [
+    (0.0, [0.0, 0.0, 0.0]),
+    (0.25, [0.45, 0.05, 0.05]),
+    (0.5, [0.85, 0.3, 0.05]),
+    (0.75, [1.0, 0.7, 0.2]),
+    (1.0, [1.0, 0.97, 0.85]),
+];
+
+/// `value` (clamped to `[0, 1]`) through [`WARM`], as 8-bit RGB.
+fn warm(value: f32) -> [u8; 3] {
+    let v = value.clamp(0.0, 1.0);
+    let i = WARM
+        .iter()
+        .rposition(|&(x, _)| x <= v)
+        .unwrap_or(0)
+        .min(WARM.len() - 2);
+    let ((x0, c0), (x1, c1)) = (WARM[i], WARM[i + 1]);
+    let p = (v - x0) / (x1 - x0);
+    [0, 1, 2].map(|k| ((c0[k] + p * (c1[k] - c0[k])) * 255.0).round() as u8)
+}
+
+/// Renders the plane `z = 0` under a spotlight 6 units up whose axis leans
+/// 35° from the vertical, and writes it as an 8-bit RGB PNG at `path`.
+fn render(path: &Path) -> Result<(), Box<dyn Error>> {
+    const HEIGHT: f32 = 6.0;
+    const TILT_DEG: f32 = 35.0;
+    let location = Vec3::new(-HEIGHT * TILT_DEG.to_radians().tan(), 0.0, HEIGHT);
+    let spot = SpotLight::builder(location, Vec3::ZERO)
+        .radius(20.0)
+        .falloff(30.0)
+        .tightness(0.0)
+        .build()?;
+
+    let (width, height) = IMAGE_SIZE;
+    // Pixel centres, one row at a time, as structure-of-arrays.
+    let xs: Vec<f32> = (0..width)
+        .map(|i| IMAGE_ORIGIN.0 + (i as f32 + 0.5) * UNITS_PER_PIXEL)
+        .collect();
+    let zs = vec![0.0; width];
+    let mut ys = vec![0.0; width];
+    let mut attenuation = vec![0.0; width];
+    let mut rgb = Vec::with_capacity(width * height * 3);
+    for row in 0..height {
+        let y = IMAGE_ORIGIN.1 + ((height / 2) as f32 - row as f32 - 0.5) * UNITS_PER_PIXEL;
+        ys.fill(y);
+        spot.intensity_batch(&xs, &ys, &zs, &mut attenuation)?;
+        for (&x, &a) in xs.iter().zip(&attenuation) {
+            // N = +z, so N·L is the height of the light over its distance.
+            let n_dot_l = location.z / (location - Vec3::new(x, y, 0.0)).length();
+            rgb.extend_from_slice(&warm(a * n_dot_l));
+        }
+    }
+
+    let mut encoder = png::Encoder::new(
+        BufWriter::new(File::create(path)?),
+        width as u32,
+        height as u32,
+    );
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header()?;
+    writer.write_image_data(&rgb)?;
+    writer.finish()?;
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let out_dir = PathBuf::from(
+        std::env::args_os()
+            .nth(1)
+            .unwrap_or_else(|| DEFAULT_OUT_DIR.into()),
+    );
+    fs::create_dir_all(&out_dir)?;
+    for figure in figures()? {
+        let path = out_dir.join(figure.file);
+        plot(&figure, &path)?;
+        println!("{}", path.display());
+    }
+    let path = out_dir.join("oblique_spot.png");
+    render(&path)?;
+    println!("{}", path.display());
+    Ok(())
+}
