@@ -113,6 +113,13 @@ pub use accuracy::Accuracy;
 pub use batch::Kernel;
 pub use curves::smoothstep;
 pub use error::Error;
+pub use lights::attenuation::Attenuation;
+pub use lights::cylinder::{
+    CylinderLight, CylinderLightBuilder, DCylinderLight, DCylinderLightBuilder,
+    DEFAULT_CYLINDER_FALLOFF, DEFAULT_CYLINDER_RADIUS,
+};
+pub use lights::fade::FadeRule;
+pub use lights::point::{DPointLight, DPointLightBuilder, PointLight, PointLightBuilder};
 pub use lights::spot::{
     DSpotLight, DSpotLightBuilder, SpotLight, SpotLightBuilder, DEFAULT_FALLOFF, DEFAULT_RADIUS,
     DEFAULT_TIGHTNESS,

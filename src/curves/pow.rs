@@ -62,19 +62,50 @@ pub(crate) fn log2_one_minus<V: Lanes>(v: V, tables: &PowTables) -> V {
     let lost = (one - y) - v;
     let correction = lost * (V::splat(V::Real::from_f64(2.0)) - y);
 
-    // y = m · 2^e with m in [√½, √2), so that s = (m − 1)/(m + 1) is small.
+    let (e, log2_m) = log2_parts(y, tables);
+    let log2_y = e + log2_m;
+    correction.mul_add(
+        V::splat(V::Real::from_f64(core::f64::consts::LOG2_E)),
+        log2_y,
+    )
+}
+
+/// `log2 y` for positive normal lanes `y`, in two parts `(e, log2 m)`:
+/// `y = m · 2^e` with `m` in `[√½, √2)`, so that `e` is an exact integer
+/// and `|log2 m| <= 1/2`. Callers that add more integers to `e` (a scale
+/// taken out of `y` beforehand) do so exactly, before the parts meet.
+#[inline(always)]
+pub(crate) fn log2_parts<V: Lanes>(y: V, tables: &PowTables) -> (V, V) {
+    let one = V::splat(V::Real::ONE);
+    // s = (m − 1)/(m + 1) is small for m in [√½, √2): |s| <= 3 − 2√2.
     let mantissa = y.mantissa();
     let exponent = y.exponent();
     let big = V::splat(V::Real::from_f64(core::f64::consts::SQRT_2)).le(mantissa);
     let m = V::select(big, mantissa * V::splat(V::Real::from_f64(0.5)), mantissa);
     let e = V::select(big, exponent + one, exponent);
     let s = (m - one) / (m + one);
-    let log2_m = s * horner(s * s, tables.log2_atanh);
-    let log2_y = e + log2_m;
-    correction.mul_add(
-        V::splat(V::Real::from_f64(core::f64::consts::LOG2_E)),
-        log2_y,
-    )
+    (e, s * horner(s * s, tables.log2_atanh))
+}
+
+/// `2^(hi + lo)` for any `hi` and `lo`, clamped to
+/// `[2^EXP2_FLUSH, 2^-EXP2_FLUSH]` (NaN gives the lower end).
+///
+/// The exponent comes in two parts so that the reduction to `r` in
+/// `[-1/2, 1/2]` keeps every bit of `lo` (Cody and Waite's argument
+/// reduction): the caller makes `hi` a number with few significant bits,
+/// so that `hi − n` is exact for the integer `n` nearest `hi + lo`.
+/// Rounding `hi + lo` first would cost `|hi + lo| · 2^-24` relative error
+/// in `f32`, up to `2^-18.5` at the ends of the range.
+#[inline(always)]
+pub(crate) fn exp2_split<V: Lanes>(hi: V, lo: V, tables: &PowTables) -> V {
+    let low = V::splat(V::Real::from_f64(EXP2_FLUSH));
+    let high = V::splat(V::Real::from_f64(-EXP2_FLUSH));
+    let z = (hi + lo).max(low).min(high);
+    let magic = V::splat(V::Real::from_f64(1.5 * V::Real::ROUNDING_MAGIC));
+    let n = (z + magic) - magic;
+    // Where z was clamped, r is too, so that n + r stays in the range.
+    let r = ((hi - n) + lo).max(low - n).min(high - n);
+    horner(r, tables.exp2) * n.pow2i()
 }
 
 /// `2^z` for `z <= 0`, flushed to 0 below `2^EXP2_FLUSH`.

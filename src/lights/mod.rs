@@ -1,6 +1,10 @@
 //! The light models: what a light *is*, and what it computes once when it
 //! is built.
 
+pub(crate) mod attenuation;
+pub(crate) mod cylinder;
+pub(crate) mod fade;
+pub(crate) mod point;
 pub(crate) mod profile;
 pub(crate) mod spot;
 mod vector;

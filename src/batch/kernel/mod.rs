@@ -1,18 +1,32 @@
 //! The kernels, written once for every lane width and both float types.
 //!
-//! `spot.rs` turns points into the spotlight's versine `u`, `cos.rs` turns
-//! cosines into it; both then evaluate the shared profile
-//! `(1 − u)^t · band(u)` of this file. What a light does not need is
-//! compiled out: each combination of band, power and tier is its own
-//! monomorphised loop, picked once per call by [`dispatch`].
+//! Every light turns a chunk of points into the quantities its model needs
+//! (`spot.rs`: the versine of the angle from the axis; `cylinder.rs`: the
+//! distance from the axis over the falloff; `point.rs`: nothing but the
+//! distance), evaluates the shared profile `(1 − u)^t · band(u)` of this
+//! file, and multiplies by the distance fade (`fade.rs`). `cos.rs` runs the
+//! profile on given cosines. What a light does not need is compiled out:
+//! each combination of band, power and tier is its own monomorphised loop,
+//! picked once per call by [`dispatch`].
+//!
+//! The loop over a batch is written once, here ([`run_points`]): whole
+//! vectors of points, a padded tail, and the lanes a light flags as outside
+//! its fast path redone one by one on that light's robust path. A light
+//! plugs into it by implementing [`Chunk`] (one chunk of points) and
+//! [`LightKernel`] (which shape its chunks are monomorphised for).
 
 mod cos;
+mod cylinder;
+mod fade;
+mod point;
 mod spot;
 
 pub(crate) use cos::{cos_scalar, CosBatch};
-pub(crate) use spot::{spot_robust, spot_scalar, SpotBatch};
+
+use core::marker::PhantomData;
 
 use super::lanes::Lanes;
+use super::{BatchReal, Kernel, LaneJob};
 use crate::curves::pow::{pow_one_minus, PowTables};
 use crate::lights::profile::{Band, Power, Profile};
 use crate::real::Real;
@@ -53,8 +67,13 @@ fn by_power<W: WithProfile, const BAND: u8>(power: Power, fast: bool, job: W) ->
     }
 }
 
+/// Runs `job` monomorphised for the tier, with the band and power given
+/// (lights without a profile pass none of either).
 #[inline(always)]
-fn by_tier<W: WithProfile, const BAND: u8, const POWER: u8>(fast: bool, job: W) -> W::Output {
+pub(crate) fn by_tier<W: WithProfile, const BAND: u8, const POWER: u8>(
+    fast: bool,
+    job: W,
+) -> W::Output {
     if fast {
         job.run::<BAND, POWER, true>()
     } else {
@@ -120,5 +139,235 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
         band
     } else {
         power * band
+    }
+}
+
+// --- the batch engine --------------------------------------------------------
+
+/// One light's evaluation of a chunk of `V::WIDTH` points, with everything
+/// that depends only on the light broadcast once per call.
+pub(crate) trait Chunk<V: Lanes> {
+    /// The light's location in every lane: points become offsets from it.
+    fn origin(&self) -> [V; 3];
+    /// The attenuation at offsets `d` from the origin, and the bits of the
+    /// lanes outside the fast path's range (bit `j` for lane `j`), which
+    /// [`robust`](Self::robust) must redo.
+    fn at_offsets(&self, d: [V; 3]) -> (V, u64);
+    /// The attenuation at `point`, for any input: exactly 0 at the light's
+    /// location and for non-finite points, never NaN.
+    fn robust(&self, point: [f64; 3]) -> f64;
+}
+
+/// A light model (in `Self::Real`) as the batch engine sees it.
+pub(crate) trait LightKernel {
+    /// The float type the light evaluates in.
+    type Real: BatchReal;
+    /// The same light in `f64`, for the robust path.
+    type Exact;
+    /// Runs `job` monomorphised for this light's shape (band, power, tier).
+    fn dispatch<W: WithProfile>(&self, job: W) -> W::Output;
+    /// The chunk evaluator for lanes `V` and one shape.
+    fn chunk<'a, V: Lanes<Real = Self::Real>, const BAND: u8, const POWER: u8, const FAST: bool>(
+        &'a self,
+        exact: &'a Self::Exact,
+    ) -> impl Chunk<V>;
+}
+
+/// The attenuation at one point, through the one-lane kernel, or the
+/// robust path where that flags the point.
+#[inline]
+pub(crate) fn intensity_at<M: LightKernel>(
+    model: &M,
+    exact: &M::Exact,
+    point: [M::Real; 3],
+) -> M::Real {
+    model.dispatch(OnePoint {
+        model,
+        exact,
+        point,
+    })
+}
+
+/// The attenuation at structure-of-arrays points, on `kernel` (which the
+/// light checked to be supported when it was built). The slices must have
+/// the same length.
+pub(crate) fn intensity_soa<M: LightKernel>(
+    kernel: Kernel,
+    model: &M,
+    exact: &M::Exact,
+    xs: &[M::Real],
+    ys: &[M::Real],
+    zs: &[M::Real],
+    out: &mut [M::Real],
+) {
+    <M::Real as BatchReal>::run_on(
+        kernel,
+        PointsJob {
+            model,
+            exact,
+            xs,
+            ys,
+            zs,
+            out,
+        },
+    );
+}
+
+/// For the robust paths: `point − location` scaled by a power of two so
+/// that its largest component is in `[1, 2)`, and the integer `shift` with
+/// `point − location == scaled · 2^shift`. `None` for non-finite points
+/// and for the location itself.
+pub(crate) fn scaled_offset(location: [f64; 3], point: [f64; 3]) -> Option<([f64; 3], i32)> {
+    if !point.iter().all(|c| c.is_finite()) {
+        return None;
+    }
+    let l = location;
+    let mut d = [point[0] - l[0], point[1] - l[1], point[2] - l[2]];
+    let mut shift = 0;
+    if !d.iter().all(|c| c.is_finite()) {
+        // Finite coordinates of opposite signs near f64::MAX: halving both
+        // first is exact here (nothing this large is subnormal).
+        d = [0, 1, 2].map(|i| point[i] * 0.5 - l[i] * 0.5);
+        shift = 1;
+    }
+    let largest = d.iter().fold(0.0_f64, |m, &c| m.max(libm::fabs(c)));
+    if largest == 0.0 {
+        return None;
+    }
+    // Powers of two, so the scaling is exact (scalbn steps through the
+    // subnormals correctly).
+    let (_, exponent) = libm::frexp(largest);
+    let d = d.map(|c| libm::scalbn(c, 1 - exponent));
+    Some((d, shift + exponent - 1))
+}
+
+/// A batch call, before the lane type is chosen.
+struct PointsJob<'a, M: LightKernel> {
+    model: &'a M,
+    exact: &'a M::Exact,
+    xs: &'a [M::Real],
+    ys: &'a [M::Real],
+    zs: &'a [M::Real],
+    out: &'a mut [M::Real],
+}
+
+impl<M: LightKernel> LaneJob<M::Real> for PointsJob<'_, M> {
+    #[inline(always)]
+    fn run<V: Lanes<Real = M::Real>>(self) {
+        let model = self.model;
+        model.dispatch(ShapedPoints::<M, V> {
+            job: self,
+            lanes: PhantomData,
+        });
+    }
+}
+
+/// A batch call with its lane type, before the shape is chosen.
+struct ShapedPoints<'a, M: LightKernel, V> {
+    job: PointsJob<'a, M>,
+    lanes: PhantomData<fn() -> V>,
+}
+
+impl<M: LightKernel, V: Lanes<Real = M::Real>> WithProfile for ShapedPoints<'_, M, V> {
+    type Output = ();
+    #[inline(always)]
+    fn run<const BAND: u8, const POWER: u8, const FAST: bool>(self) {
+        let PointsJob {
+            model,
+            exact,
+            xs,
+            ys,
+            zs,
+            out,
+        } = self.job;
+        run_points(&model.chunk::<V, BAND, POWER, FAST>(exact), xs, ys, zs, out);
+    }
+}
+
+/// One point, before the shape is chosen.
+struct OnePoint<'a, M: LightKernel> {
+    model: &'a M,
+    exact: &'a M::Exact,
+    point: [M::Real; 3],
+}
+
+impl<M: LightKernel> WithProfile for OnePoint<'_, M> {
+    type Output = M::Real;
+    #[inline(always)]
+    fn run<const BAND: u8, const POWER: u8, const FAST: bool>(self) -> M::Real {
+        let chunk = self.model.chunk::<M::Real, BAND, POWER, FAST>(self.exact);
+        let [lx, ly, lz] = chunk.origin();
+        let [x, y, z] = self.point;
+        match chunk.at_offsets([x - lx, y - ly, z - lz]) {
+            (a, 0) => a,
+            _ => M::Real::from_f64(chunk.robust(self.point.map(Real::to_f64))),
+        }
+    }
+}
+
+/// The loop every light's batch runs: whole vectors, then the tail padded
+/// to a whole vector, each followed by the robust path for flagged lanes.
+#[inline(always)]
+fn run_points<V: Lanes, C: Chunk<V>>(
+    chunk: &C,
+    xs: &[V::Real],
+    ys: &[V::Real],
+    zs: &[V::Real],
+    out: &mut [V::Real],
+) {
+    let [lx, ly, lz] = chunk.origin();
+    let w = V::WIDTH;
+    let n = out.len();
+    let full = n - n % w;
+
+    let mut i = 0;
+    while i < full {
+        let d = [
+            V::load(&xs[i..]) - lx,
+            V::load(&ys[i..]) - ly,
+            V::load(&zs[i..]) - lz,
+        ];
+        let (a, slow) = chunk.at_offsets(d);
+        a.store(&mut out[i..]);
+        redo_slow_lanes(chunk, slow, i, xs, ys, zs, out);
+        i += w;
+    }
+    if full < n {
+        // The tail, padded to a whole vector with copies of its first
+        // point so that no lane ever sees uninitialised-looking data.
+        let rest = n - full;
+        let pad = |src: &[V::Real]| {
+            let mut buf = [src[full]; MAX_WIDTH];
+            buf[..rest].copy_from_slice(&src[full..]);
+            buf
+        };
+        let (bx, by, bz) = (pad(xs), pad(ys), pad(zs));
+        let d = [V::load(&bx) - lx, V::load(&by) - ly, V::load(&bz) - lz];
+        let (a, slow) = chunk.at_offsets(d);
+        let mut bo = [V::Real::ZERO; MAX_WIDTH];
+        a.store(&mut bo);
+        out[full..].copy_from_slice(&bo[..rest]);
+        let tail_lanes = u64::MAX >> (64 - rest);
+        redo_slow_lanes(chunk, slow & tail_lanes, full, xs, ys, zs, out);
+    }
+}
+
+/// Recomputes the lanes flagged in `slow` (bit `j` is point `start + j`)
+/// on the robust path.
+#[inline(always)]
+fn redo_slow_lanes<V: Lanes, C: Chunk<V>>(
+    chunk: &C,
+    mut slow: u64,
+    start: usize,
+    xs: &[V::Real],
+    ys: &[V::Real],
+    zs: &[V::Real],
+    out: &mut [V::Real],
+) {
+    while slow != 0 {
+        let j = start + slow.trailing_zeros() as usize;
+        let p = [xs[j].to_f64(), ys[j].to_f64(), zs[j].to_f64()];
+        out[j] = V::Real::from_f64(chunk.robust(p));
+        slow &= slow - 1;
     }
 }

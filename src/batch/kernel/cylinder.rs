@@ -1,0 +1,158 @@
+//! Cylinder lights: per chunk of points, the distance along the axis
+//! `k = d·a` and the squared distance from it `|d × a|²`; from those
+//! `u = ρ / falloff`, the shared profile, and the fade at `k`.
+
+use super::fade::FadeLanes;
+use super::{dispatch, scaled_offset, shade, Chunk, LightKernel, ProfileLanes, WithProfile};
+use crate::batch::lanes::Lanes;
+use crate::batch::BatchReal;
+use crate::lights::cylinder::CylinderModel;
+use crate::real::Real;
+
+/// A cylinder light's constants, broadcast to every lane once per call.
+#[derive(Clone, Copy)]
+struct CylinderLanes<V> {
+    location: [V; 3],
+    axis: [V; 3],
+    falloff2: V,
+    inv_falloff: V,
+    min_dist2: V,
+    max_dist2: V,
+    profile: ProfileLanes<V>,
+    fade: FadeLanes<V>,
+}
+
+impl<V: Lanes> CylinderLanes<V> {
+    #[inline(always)]
+    fn new(m: &CylinderModel<V::Real>, fast: bool) -> Self {
+        CylinderLanes {
+            location: m.location.map(V::splat),
+            axis: m.axis.map(V::splat),
+            falloff2: V::splat(m.falloff2),
+            inv_falloff: V::splat(m.inv_falloff),
+            min_dist2: V::splat(m.min_dist2),
+            max_dist2: V::splat(m.max_dist2),
+            profile: ProfileLanes::new(&m.profile, fast),
+            fade: FadeLanes::new(&m.fade, fast),
+        }
+    }
+}
+
+/// The profile at `u` for points in front of the light and within the
+/// falloff, times the fade at the axial distance `k · 2^shift`.
+#[inline(always)]
+fn cylinder_shade<V: Lanes, const BAND: u8, const POWER: u8>(
+    c: &CylinderLanes<V>,
+    u: V,
+    k: V,
+    shift: V,
+) -> V {
+    c.fade
+        .apply(shade::<V, BAND, POWER>(&c.profile, u), || k, shift)
+}
+
+/// Attenuation for offsets `d` from the light, and the bits of the lanes
+/// whose squared distance is outside the model's safe range, which
+/// [`cylinder_robust`] redoes.
+#[inline(always)]
+fn cylinder_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
+    c: &CylinderLanes<V>,
+    [dx, dy, dz]: [V; 3],
+) -> (V, u64) {
+    let [ax, ay, az] = c.axis;
+    let zero = V::splat(V::Real::ZERO);
+    let all_lanes = u64::MAX >> (64 - V::WIDTH);
+
+    let k = dz.mul_add(az, dy.mul_add(ay, dx * ax));
+    let dist2 = dz.mul_add(dz, dy.mul_add(dy, dx * dx));
+    let cx = dy * az - dz * ay;
+    let cy = dz * ax - dx * az;
+    let cz = dx * ay - dy * ax;
+    let perp2 = cz.mul_add(cz, cy.mul_add(cy, cx * cx));
+
+    let safe = V::and(c.min_dist2.le(dist2), dist2.le(c.max_dist2));
+    let slow = V::bitmask(safe) ^ all_lanes;
+    // In front of the light and within the falloff; whole chunks outside
+    // skip the square root, the profile and the fade.
+    let lit = V::and(safe, V::and(zero.lt(k), perp2.lt(c.falloff2)));
+    if V::bitmask(lit) == 0 {
+        return (zero, slow);
+    }
+    let u = perp2.sqrt() * c.inv_falloff;
+    let a = cylinder_shade::<V, BAND, POWER>(c, u, k, zero);
+    (V::select(lit, a, zero), slow)
+}
+
+/// The attenuation at `point`, for any finite or non-finite input, in
+/// `f64`. The offset is scaled by a power of two `2^-shift` into `[1, 2)`,
+/// which keeps the cross product exact to rounding; `ρ / falloff` is then
+/// `(ρ_scaled / significand(falloff)) · 2^(shift − exponent(falloff))`,
+/// put together with `scalbn`, so neither a tiny nor a huge falloff or
+/// offset overflows or loses bits. Exactly 0 at the location and for
+/// non-finite points.
+#[cold]
+fn cylinder_robust<const BAND: u8, const POWER: u8, const FAST: bool>(
+    exact: &CylinderModel<f64>,
+    point: [f64; 3],
+) -> f64 {
+    let Some(([dx, dy, dz], shift)) = scaled_offset(exact.location, point) else {
+        return 0.0;
+    };
+    let [ax, ay, az] = exact.axis;
+    let k = dx * ax + dy * ay + dz * az;
+    // Neither can be NaN: the scaled offset and the axis are finite.
+    if k <= 0.0 {
+        return 0.0;
+    }
+    let c = [dy * az - dz * ay, dz * ax - dx * az, dx * ay - dy * ax];
+    let rho = libm::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    let (significand, exponent) = libm::frexp(exact.falloff);
+    let u = libm::scalbn(rho / significand, shift - exponent);
+    if u >= 1.0 {
+        return 0.0;
+    }
+    let lanes = CylinderLanes::<f64>::new(exact, FAST);
+    cylinder_shade::<f64, BAND, POWER>(&lanes, u, k, f64::from(shift))
+}
+
+/// A cylinder light's chunk evaluator for one shape.
+struct CylinderChunk<'a, V, const BAND: u8, const POWER: u8, const FAST: bool> {
+    lanes: CylinderLanes<V>,
+    exact: &'a CylinderModel<f64>,
+}
+
+impl<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool> Chunk<V>
+    for CylinderChunk<'_, V, BAND, POWER, FAST>
+{
+    #[inline(always)]
+    fn origin(&self) -> [V; 3] {
+        self.lanes.location
+    }
+    #[inline(always)]
+    fn at_offsets(&self, d: [V; 3]) -> (V, u64) {
+        cylinder_at_offsets::<V, BAND, POWER>(&self.lanes, d)
+    }
+    #[inline(always)]
+    fn robust(&self, point: [f64; 3]) -> f64 {
+        cylinder_robust::<BAND, POWER, FAST>(self.exact, point)
+    }
+}
+
+impl<F: BatchReal> LightKernel for CylinderModel<F> {
+    type Real = F;
+    type Exact = CylinderModel<f64>;
+    #[inline(always)]
+    fn dispatch<W: WithProfile>(&self, job: W) -> W::Output {
+        dispatch(self.profile.band, self.profile.power, self.fast, job)
+    }
+    #[inline(always)]
+    fn chunk<'a, V: Lanes<Real = F>, const BAND: u8, const POWER: u8, const FAST: bool>(
+        &'a self,
+        exact: &'a CylinderModel<f64>,
+    ) -> impl Chunk<V> {
+        CylinderChunk::<V, BAND, POWER, FAST> {
+            lanes: CylinderLanes::new(self, FAST),
+            exact,
+        }
+    }
+}

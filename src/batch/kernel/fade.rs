@@ -1,0 +1,74 @@
+//! Distance fade for a chunk of points: the factor `2 / (1 + (D/D0)^n)` or
+//! `D^(−n)` of `lights/fade.rs`, as `2^z` with `z` from `log2_parts` and
+//! `exp2_split` (`curves/pow.rs`).
+//!
+//! Lights call [`FadeLanes::apply`] once per chunk; it branches on the
+//! fade's kind there, so a light without fade does no fade work.
+
+use crate::batch::lanes::Lanes;
+use crate::curves::pow::{exp2_split, log2_parts, PowTables};
+use crate::lights::fade::{FadeKind, FadeModel};
+use crate::real::{KernelReal, Real};
+
+/// A fade's constants, broadcast to every lane once per call.
+#[derive(Clone, Copy)]
+pub(crate) struct FadeLanes<V> {
+    kind: FadeKind,
+    d0_significand: V,
+    exponent_offset: V,
+    power: V,
+    power_hi: V,
+    power_lo: V,
+    /// The smallest normal number: distances are raised to it, so that
+    /// `log2_parts` only sees normal lanes. (For a cylinder, `k` can be
+    /// tiny or subnormal just in front of the light; raising it moves the
+    /// point by far less than any tolerance, and the factor is then within
+    /// rounding of its value at 0.)
+    min_normal: V,
+    tables: PowTables,
+}
+
+impl<V: Lanes> FadeLanes<V> {
+    #[inline(always)]
+    pub(crate) fn new(m: &FadeModel<V::Real>, fast: bool) -> Self {
+        let min_normal = libm::exp2(f64::from(1 - V::Real::EXPONENT_BIAS));
+        FadeLanes {
+            kind: m.kind,
+            d0_significand: V::splat(m.d0_significand),
+            exponent_offset: V::splat(m.exponent_offset),
+            power: V::splat(m.power),
+            power_hi: V::splat(m.power_hi),
+            power_lo: V::splat(m.power_lo),
+            min_normal: V::splat(V::Real::from_f64(min_normal)),
+            tables: PowTables::new::<V::Real>(fast),
+        }
+    }
+
+    /// `a` times the fade factor at the distance `dist() · 2^shift`
+    /// (`shift` an integer, 0 but on the robust paths, which scale their
+    /// points). Without fade, `a` itself, and `dist` is never called.
+    #[inline(always)]
+    pub(crate) fn apply(&self, a: V, dist: impl FnOnce() -> V, shift: V) -> V {
+        match self.kind {
+            FadeKind::None => a,
+            FadeKind::Classic => {
+                let y = (dist() / self.d0_significand).max(self.min_normal);
+                let p = self.power_of(y, shift + self.exponent_offset);
+                // 2a is exact, and at D == D0 (p == 1) so is the quotient.
+                (a + a) / (V::splat(V::Real::ONE) + p)
+            }
+            FadeKind::InversePower => a * self.power_of(dist().max(self.min_normal), shift),
+        }
+    }
+
+    /// `2^(power · log2(y · 2^extra))`, clamped to `[2^-64, 2^64]`, for
+    /// positive normal `y` and an integer `extra`.
+    #[inline(always)]
+    fn power_of(&self, y: V, extra: V) -> V {
+        let (e, log2_m) = log2_parts(y, &self.tables);
+        // Exact: small integers.
+        let e = e + extra;
+        let lo = self.power_lo.mul_add(e, self.power * log2_m);
+        exp2_split(self.power_hi * e, lo, &self.tables)
+    }
+}

@@ -1,0 +1,471 @@
+//! [`Attenuation`]: the one trait every light implements, and the plumbing
+//! the lights share (the builder options every light has, the evaluation
+//! methods, the trait implementation), written once as macros that each
+//! light's own macro calls.
+
+use super::fade::{FadeParams, FadeRule};
+use super::vector::unit_direction;
+use crate::accuracy::Accuracy;
+use crate::batch::Kernel;
+use crate::error::Error;
+use crate::real::Real;
+
+/// What every light computes: the attenuation (a multiplier of the light's
+/// colour) at surface points, one at a time or in batches, and the
+/// direction towards the light used for shading.
+///
+/// Implemented by [`SpotLight`](crate::SpotLight),
+/// [`CylinderLight`](crate::CylinderLight) and
+/// [`PointLight`](crate::PointLight) (`f32`, [`glam::Vec3`]) and their `f64`
+/// twins (`D…`, [`glam::DVec3`]), each with the same methods as inherent
+/// methods. The trait is object safe, so a renderer can keep a mixed list:
+///
+/// ```
+/// use spotlight::{glam::Vec3, Attenuation, CylinderLight, PointLight, SpotLight};
+/// let lights: Vec<Box<dyn Attenuation<Real = f32, Point = Vec3>>> = vec![
+///     Box::new(SpotLight::new(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 30.0, 45.0, 0.0)?),
+///     Box::new(CylinderLight::new(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, 0.75, 1.0, 0.0)?),
+///     Box::new(PointLight::builder(Vec3::new(3.0, 0.0, 4.0)).fade(5.0, 2.0).build()?),
+/// ];
+/// let (point, normal) = (Vec3::ZERO, Vec3::Z);
+/// let lit: f32 = lights
+///     .iter()
+///     .map(|l| l.intensity(point) * normal.dot(l.light_direction(point)).max(0.0))
+///     .sum();
+/// // Spot and cylinder on the axis: 1 · N·L each; the point light is 5
+/// // units away, at its fade distance (factor 1), with N·L = 0.8.
+/// assert!((lit - 2.8).abs() < 1e-6);
+/// # Ok::<(), spotlight::Error>(())
+/// ```
+pub trait Attenuation {
+    /// `f32` or `f64`.
+    type Real: Real;
+    /// The point type: [`glam::Vec3`] or [`glam::DVec3`].
+    type Point: Copy;
+
+    /// The attenuation at a surface point. Never NaN or infinite; exactly 0
+    /// at the light's location and for non-finite points. The light types'
+    /// documentation gives its range.
+    fn intensity(&self, point: Self::Point) -> Self::Real;
+
+    /// The unit vector from `point` towards the light, as used for shading
+    /// (`N·L`): towards the location for spot and point lights (the zero
+    /// vector at the location itself and for non-finite points), and the
+    /// reversed axis everywhere for a cylinder light, whose light is
+    /// parallel.
+    fn light_direction(&self, point: Self::Point) -> Self::Point;
+
+    /// [`intensity`](Self::intensity) for points given as
+    /// structure-of-arrays, written to `out`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the four slices differ in length; `out`
+    /// is then untouched.
+    fn intensity_batch(
+        &self,
+        xs: &[Self::Real],
+        ys: &[Self::Real],
+        zs: &[Self::Real],
+        out: &mut [Self::Real],
+    ) -> Result<(), Error>;
+
+    /// [`intensity`](Self::intensity) for each point, written to `out`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the slices differ in length; `out` is
+    /// then untouched.
+    fn intensity_points(&self, points: &[Self::Point], out: &mut [Self::Real])
+        -> Result<(), Error>;
+}
+
+/// What every light's builder holds besides the light's own shape: the
+/// tier, the kernel and the fade.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Options<F> {
+    pub(crate) accuracy: Accuracy,
+    pub(crate) kernel: Option<Kernel>,
+    pub(crate) fade_distance: F,
+    pub(crate) fade_power: F,
+    pub(crate) fade_rule: FadeRule,
+}
+
+impl<F: Real> Options<F> {
+    /// The defaults: [`Accuracy::Precise`], [`Kernel::best`], no fade
+    /// (POV-Ray's `fade_distance 0 fade_power 0`), the 3.8 rule.
+    pub(crate) fn new() -> Self {
+        Options {
+            accuracy: Accuracy::Precise,
+            kernel: None,
+            fade_distance: F::ZERO,
+            fade_power: F::ZERO,
+            fade_rule: FadeRule::PovRay38,
+        }
+    }
+
+    /// The kernel asked for if this CPU runs it, else [`Kernel::best`].
+    pub(crate) fn kernel(&self) -> Result<Kernel, Error> {
+        match self.kernel {
+            Some(kernel) if !kernel.is_supported() => Err(Error::UnsupportedKernel { kernel }),
+            Some(kernel) => Ok(kernel),
+            None => Ok(Kernel::best()),
+        }
+    }
+
+    /// The fade, checked.
+    pub(crate) fn fade(&self) -> Result<FadeParams, Error> {
+        FadeParams::new(
+            self.fade_distance.to_f64(),
+            self.fade_power.to_f64(),
+            self.fade_rule,
+        )
+    }
+
+    pub(crate) fn fast(&self) -> bool {
+        self.accuracy == Accuracy::Fast
+    }
+}
+
+/// The unit vector from `point` towards `location`, or `None` at the
+/// location and for non-finite points.
+pub(crate) fn towards(point: [f64; 3], location: [f64; 3]) -> Option<[f64; 3]> {
+    if point.iter().all(|c| c.is_finite()) {
+        unit_direction(point, location)
+    } else {
+        None
+    }
+}
+
+/// Runs `batch` over `points` converted to structure-of-arrays in blocks on
+/// the stack (no allocation). The lengths must match.
+pub(crate) fn points_as_soa<F: Real, P>(
+    points: &[P],
+    out: &mut [F],
+    xyz: impl Fn(&P) -> [F; 3],
+    mut batch: impl FnMut(&[F], &[F], &[F], &mut [F]) -> Result<(), Error>,
+) -> Result<(), Error> {
+    const BLOCK: usize = 256;
+    let mut soa = [[F::ZERO; BLOCK]; 3];
+    for (pts, o) in points.chunks(BLOCK).zip(out.chunks_mut(BLOCK)) {
+        for (i, p) in pts.iter().enumerate() {
+            [soa[0][i], soa[1][i], soa[2][i]] = xyz(p);
+        }
+        let n = pts.len();
+        let [xs, ys, zs] = &soa;
+        batch(&xs[..n], &ys[..n], &zs[..n], o)?;
+    }
+    Ok(())
+}
+
+/// The builder methods every light has: `accuracy`, `kernel`, `fade`,
+/// `fade_rule`. Expands inside the builder's `impl`; the builder has an
+/// `options: Options<$F>` field.
+macro_rules! option_setters {
+    ($F:ty) => {
+        /// The accuracy tier; [`Accuracy::Precise`] by default.
+        pub fn accuracy(mut self, accuracy: Accuracy) -> Self {
+            self.options.accuracy = accuracy;
+            self
+        }
+        /// Pins the batch calls to `kernel` instead of [`Kernel::best`];
+        /// `build` fails with [`Error::UnsupportedKernel`] if this CPU
+        /// can't run it.
+        pub fn kernel(mut self, kernel: Kernel) -> Self {
+            self.options.kernel = Some(kernel);
+            self
+        }
+        /// POV-Ray's `fade_distance` and `fade_power`: the attenuation is
+        /// multiplied by `2 / (1 + (D / distance)^power)`, which is 2 at the
+        /// light and exactly 1 at `D == distance`; under the default
+        /// [`FadeRule::PovRay38`], `distance` 0 gives `D^(−power)` instead.
+        /// `power` 0 (the default) means no fade. `D` is the distance to
+        /// the location, or along the axis for a cylinder light.
+        ///
+        /// `build` fails with [`Error::NonFinite`] or [`Error::Negative`]
+        /// for a NaN, infinite or negative parameter.
+        pub fn fade(mut self, distance: $F, power: $F) -> Self {
+            self.options.fade_distance = distance;
+            self.options.fade_power = power;
+            self
+        }
+        /// Which POV-Ray version's fade to follow; [`FadeRule::PovRay38`]
+        /// by default.
+        pub fn fade_rule(mut self, rule: FadeRule) -> Self {
+            self.options.fade_rule = rule;
+            self
+        }
+    };
+}
+pub(crate) use option_setters;
+
+/// The methods every light has besides its shape's getters: the option
+/// getters and the evaluation methods, and the [`Attenuation`]
+/// implementation forwarding to them. The light has fields `options`,
+/// `kernel`, `model` and `exact`, and an inherent `light_direction`.
+macro_rules! light_methods {
+    ($Light:ident, $F:ident, $V:ident) => {
+        impl $Light {
+            /// The accuracy tier.
+            pub fn accuracy(&self) -> Accuracy {
+                self.options.accuracy
+            }
+            /// The kernel the batch calls run.
+            pub fn kernel(&self) -> Kernel {
+                self.kernel
+            }
+            /// POV-Ray's `fade_distance`, as given (0 without fade).
+            pub fn fade_distance(&self) -> $F {
+                self.options.fade_distance
+            }
+            /// POV-Ray's `fade_power`, as given (0 without fade).
+            pub fn fade_power(&self) -> $F {
+                self.options.fade_power
+            }
+            /// Which POV-Ray version's fade the light follows.
+            pub fn fade_rule(&self) -> FadeRule {
+                self.options.fade_rule
+            }
+
+            /// The attenuation at a surface point: a multiplier of the
+            /// light's colour, in the range the type's documentation gives
+            /// (`[0, 1]` without fade). Exactly 0 at the light's location
+            /// and for non-finite points; never NaN or infinite.
+            #[inline]
+            pub fn intensity(&self, point: glam::$V) -> $F {
+                crate::batch::kernel::intensity_at(&self.model, &self.exact, point.to_array())
+            }
+
+            /// [`intensity`](Self::intensity) for points given as
+            /// structure-of-arrays, written to `out`.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] if the four slices differ in
+            /// length; `out` is then untouched.
+            pub fn intensity_batch(
+                &self,
+                xs: &[$F],
+                ys: &[$F],
+                zs: &[$F],
+                out: &mut [$F],
+            ) -> Result<(), Error> {
+                crate::error::same_lengths(
+                    xs.len(),
+                    &[("ys", ys.len()), ("zs", zs.len()), ("out", out.len())],
+                )?;
+                crate::batch::kernel::intensity_soa(
+                    self.kernel,
+                    &self.model,
+                    &self.exact,
+                    xs,
+                    ys,
+                    zs,
+                    out,
+                );
+                Ok(())
+            }
+
+            /// [`intensity`](Self::intensity) for each point, written to
+            /// `out`. Converts to structure-of-arrays in small blocks on
+            /// the stack (no allocation); prefer
+            /// [`intensity_batch`](Self::intensity_batch) if the points are
+            /// already stored that way.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] if the slices differ in length;
+            /// `out` is then untouched.
+            pub fn intensity_points(
+                &self,
+                points: &[glam::$V],
+                out: &mut [$F],
+            ) -> Result<(), Error> {
+                crate::error::same_lengths(points.len(), &[("out", out.len())])?;
+                crate::lights::attenuation::points_as_soa(
+                    points,
+                    out,
+                    |p| p.to_array(),
+                    |xs, ys, zs, o| self.intensity_batch(xs, ys, zs, o),
+                )
+            }
+        }
+
+        impl crate::lights::attenuation::Attenuation for $Light {
+            type Real = $F;
+            type Point = glam::$V;
+            #[inline]
+            fn intensity(&self, point: glam::$V) -> $F {
+                $Light::intensity(self, point)
+            }
+            #[inline]
+            fn light_direction(&self, point: glam::$V) -> glam::$V {
+                $Light::light_direction(self, point)
+            }
+            fn intensity_batch(
+                &self,
+                xs: &[$F],
+                ys: &[$F],
+                zs: &[$F],
+                out: &mut [$F],
+            ) -> Result<(), Error> {
+                $Light::intensity_batch(self, xs, ys, zs, out)
+            }
+            fn intensity_points(&self, points: &[glam::$V], out: &mut [$F]) -> Result<(), Error> {
+                $Light::intensity_points(self, points, out)
+            }
+        }
+    };
+}
+pub(crate) use light_methods;
+
+/// A light with an axis (spot or cylinder) and its builder for one float
+/// width: the struct, the builder with `radius`, `falloff`, `tightness` and
+/// the shared options, `new`, `builder`, the getters, and
+/// [`light_methods!`]. The caller adds `light_direction` (and anything
+/// else the light has) in its own `impl`.
+///
+/// `$Params::new(location, point_at, radius, falloff, tightness, fast,
+/// fade)` checks the parameters in `f64`; `$Model::new(&params)` builds the
+/// kernels' model in any float type.
+macro_rules! axis_light {
+    (
+        $(#[$meta:meta])*
+        $Light:ident, $Builder:ident, $F:ident, $V:ident;
+        $Params:ident, $Model:ident;
+        defaults $radius:expr, $falloff:expr, $tightness:expr, $defaults_doc:literal;
+        radius $radius_doc:literal;
+        falloff $falloff_doc:literal;
+        tightness $tightness_doc:literal;
+        $(#[$new_doc:meta])*
+        new
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct $Light {
+            location: glam::$V,
+            point_at: glam::$V,
+            radius: $F,
+            falloff: $F,
+            tightness: $F,
+            options: Options<$F>,
+            kernel: Kernel,
+            model: $Model<$F>,
+            /// The same light in `f64`, for the robust path.
+            exact: $Model<f64>,
+        }
+
+        #[doc = concat!("Builds a [`", stringify!($Light), "`]; unset parameters take POV-Ray's defaults ",
+                        "(", $defaults_doc, ", no fade), the [`Precise`](Accuracy::Precise) tier and [`Kernel::best`].")]
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[must_use]
+        pub struct $Builder {
+            location: glam::$V,
+            point_at: glam::$V,
+            radius: $F,
+            falloff: $F,
+            tightness: $F,
+            options: Options<$F>,
+        }
+
+        impl $Builder {
+            #[doc = concat!("Sets the radius: ", $radius_doc, ".")]
+            pub fn radius(mut self, radius: $F) -> Self {
+                self.radius = radius;
+                self
+            }
+            #[doc = concat!("Sets the falloff: ", $falloff_doc, ".")]
+            pub fn falloff(mut self, falloff: $F) -> Self {
+                self.falloff = falloff;
+                self
+            }
+            #[doc = concat!("Sets the tightness: ", $tightness_doc, ".")]
+            pub fn tightness(mut self, tightness: $F) -> Self {
+                self.tightness = tightness;
+                self
+            }
+            crate::lights::attenuation::option_setters!($F);
+            /// Checks the parameters and computes everything that depends
+            /// only on the light.
+            ///
+            /// # Errors
+            /// [`Error::UnsupportedKernel`] for a kernel this CPU lacks,
+            /// [`Error::NonFinite`] for a NaN or infinite parameter,
+            /// [`Error::Negative`] for a negative tightness, fade distance
+            /// or fade power, [`Error::NotPositive`] for a cylinder
+            /// falloff that is not above 0, [`Error::NoAxis`] if
+            /// `point_at == location`.
+            pub fn build(self) -> Result<$Light, Error> {
+                let kernel = self.options.kernel()?;
+                let params = $Params::new(
+                    self.location.to_array().map(f64::from),
+                    self.point_at.to_array().map(f64::from),
+                    f64::from(self.radius),
+                    f64::from(self.falloff),
+                    f64::from(self.tightness),
+                    self.options.fast(),
+                    self.options.fade()?,
+                )?;
+                Ok($Light {
+                    location: self.location,
+                    point_at: self.point_at,
+                    radius: self.radius,
+                    falloff: self.falloff,
+                    tightness: self.tightness,
+                    options: self.options,
+                    kernel,
+                    model: $Model::new(&params),
+                    exact: $Model::new(&params),
+                })
+            }
+        }
+
+        impl $Light {
+            $(#[$new_doc])*
+            /// Same as the [`builder`](Self::builder) with all three set.
+            ///
+            /// # Errors
+            #[doc = concat!("As [`build`](", stringify!($Builder), "::build).")]
+            pub fn new(location: glam::$V, point_at: glam::$V, radius: $F, falloff: $F, tightness: $F) -> Result<Self, Error> {
+                Self::builder(location, point_at).radius(radius).falloff(falloff).tightness(tightness).build()
+            }
+
+            /// A builder with POV-Ray's defaults.
+            pub fn builder(location: glam::$V, point_at: glam::$V) -> $Builder {
+                $Builder {
+                    location,
+                    point_at,
+                    radius: $radius as $F,
+                    falloff: $falloff as $F,
+                    tightness: $tightness as $F,
+                    options: Options::new(),
+                }
+            }
+
+            /// Where the light is.
+            pub fn location(&self) -> glam::$V {
+                self.location
+            }
+            /// The point the axis runs through.
+            pub fn point_at(&self) -> glam::$V {
+                self.point_at
+            }
+            /// The unit axis, from the location towards `point_at`
+            /// (computed in `f64`, then rounded).
+            pub fn axis(&self) -> glam::$V {
+                glam::$V::from_array(self.model.axis)
+            }
+            #[doc = concat!("The radius, as given: ", $radius_doc, ".")]
+            pub fn radius(&self) -> $F {
+                self.radius
+            }
+            #[doc = concat!("The falloff, as given: ", $falloff_doc, ".")]
+            pub fn falloff(&self) -> $F {
+                self.falloff
+            }
+            #[doc = concat!("The tightness, as given: ", $tightness_doc, ".")]
+            pub fn tightness(&self) -> $F {
+                self.tightness
+            }
+        }
+
+        crate::lights::attenuation::light_methods!($Light, $F, $V);
+    };
+}
+pub(crate) use axis_light;
