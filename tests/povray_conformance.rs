@@ -7,11 +7,15 @@
 //! which is `colour × attenuation × N·L` rounded to a multiple of 1/65535
 //! (format: `tests/fixtures/povray/README.md`).
 //!
-//! Two things are checked:
+//! Three things are checked:
 //! - the fixtures agree with an independent f64 transcription of the
 //!   formulas in SEMANTICS.md written below (not the crate's code), so the
 //!   fixtures and the stated semantics vouch for each other;
-//! - `DSpotLight` and `SpotLight` reproduce every spotlight pixel.
+//! - `DSpotLight` and `SpotLight` reproduce every spotlight pixel, and
+//!   every light type (spot, cylinder, point, with and without fade), in
+//!   `f64` and `f32`, reproduces every cylinder and fade pixel, built
+//!   with `FadeRule::PovRay37` since the renders are POV-Ray 3.7's;
+//! - each light's `light_direction` gives the fixtures' N·L.
 //!
 //! Run with `--nocapture` to see the largest deviation per case.
 
@@ -19,7 +23,10 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use spotlight::glam::{DVec3, Vec3};
-use spotlight::{DSpotLight, SpotLight};
+use spotlight::{
+    Attenuation, CylinderLight, DCylinderLight, DPointLight, DSpotLight, FadeRule, PointLight,
+    SpotLight,
+};
 
 /// One 16-bit output step.
 const STEP: f64 = 1.0 / 65535.0;
@@ -46,6 +53,15 @@ const POVRAY_COLOUR_SLACK: f64 = 4.0 / (1u64 << 25) as f64;
 ///   in f32 (checked by `vec3`).
 ///
 /// The sum, about 3e-6, is rounded up to 2^-18 ≈ 3.8e-6, a quarter step.
+///
+/// The same slack covers the cylinder and fade cases:
+/// - a cylinder's ρ comes from a cross product with the axis rounded to
+///   f32: off by at most about 4 · 2^-24 · |d|, with |d| ≤ 10 where the
+///   band is (the oblique cases); over the falloff (≥ 2 there) and through
+///   the band's slope in ρ/falloff, 1.5 / (1 − radius/falloff) ≤ 3, that is
+///   ≤ 3.6e-6;
+/// - the fade factor (at most 2, times colour 0.5) carries a few 2^-24
+///   relative errors from log2/exp2 and the distance: under 3e-7.
 const F32_SLACK: f64 = 1.0 / (1u64 << 18) as f64;
 /// N·L is recorded in the fixtures with 17 significant digits; recomputing
 /// it from the header's normal and location must agree to a few f64 ulps.
@@ -76,6 +92,30 @@ const REQUIRED_SPOT_CASES: &[&str] = &[
     "spot_axis_x_r12_f24",
     "spot_axis_y_r12_f24",
     "spot_behind_cut_r120",
+];
+
+/// Cylinder and fade cases the fixture set must contain: the edge cases of
+/// SEMANTICS.md's cylinder (oblique axes, R == F, R > F, R = 0, tightness)
+/// and fade on every light type, including POV-Ray 3.7's fade_distance 0.
+const REQUIRED_CYLINDER_AND_FADE_CASES: &[&str] = &[
+    "cylinder_defaults",
+    "cylinder_r1_f2",
+    "cylinder_r1_f2_t3",
+    "cylinder_r_eq_f_1.5",
+    "cylinder_r2_gt_f1",
+    "cylinder_r0_f2_t0",
+    "cylinder_r0_f2_t2",
+    "cylinder_oblique_r1_f2",
+    "cylinder_oblique_r0.5_f2.5_t1.5",
+    "cylinder_axis_x_r1_f1.5",
+    "cylinder_behind_cut_oblique",
+    "fade_spot_d4_n2",
+    "fade_spot_d40_n1.5_t2",
+    "fade_cylinder_d4_n2",
+    "fade_cylinder_d5_n2.5_t1",
+    "fade_point_d3_n2",
+    "fade_point_d5_n1.5",
+    "fade_point_d0_n2",
 ];
 
 // --- fixtures --------------------------------------------------------------
@@ -486,4 +526,205 @@ fn spotlight_f32_matches_povray_renders_within_16bit_quantization() {
         QUANTIZATION + POVRAY_COLOUR_SLACK + F32_SLACK,
         |index, row| f64::from(lights[index].intensity(vec3(row.point))),
     );
+}
+
+// --- every light type, through the Attenuation trait ------------------------
+
+/// The case's light in f64, as a trait object, with POV-Ray 3.7's fade rule
+/// (the renders are 3.7's).
+fn dlight(c: &Case, rule: FadeRule) -> Box<dyn Attenuation<Real = f64, Point = DVec3>> {
+    let (location, point_at) = (dvec(c.location), dvec(c.point_at));
+    let (d0, n) = (c.fade_distance, c.fade_power);
+    let built: Result<Box<dyn Attenuation<Real = f64, Point = DVec3>>, spotlight::Error> =
+        match c.kind {
+            Kind::Spot => DSpotLight::builder(location, point_at)
+                .radius(c.radius)
+                .falloff(c.falloff)
+                .tightness(c.tightness)
+                .fade(d0, n)
+                .fade_rule(rule)
+                .build()
+                .map(|l| Box::new(l) as _),
+            Kind::Cylinder => DCylinderLight::builder(location, point_at)
+                .radius(c.radius)
+                .falloff(c.falloff)
+                .tightness(c.tightness)
+                .fade(d0, n)
+                .fade_rule(rule)
+                .build()
+                .map(|l| Box::new(l) as _),
+            Kind::Point => DPointLight::builder(location)
+                .fade(d0, n)
+                .fade_rule(rule)
+                .build()
+                .map(|l| Box::new(l) as _),
+        };
+    built.unwrap_or_else(|e| panic!("{}: building the f64 light failed: {e}", c.name))
+}
+
+/// The case's light in f32, as a trait object (3.7's fade rule). The
+/// cylinder and fade parameters of the fixtures are exact in f32 (checked);
+/// spot angles are rounded, as in the spotlight test above.
+fn light32(c: &Case) -> Box<dyn Attenuation<Real = f32, Point = Vec3>> {
+    let (location, point_at) = (vec3(c.location), vec3(c.point_at));
+    let exact = |x: f64| {
+        assert_eq!(
+            f64::from(x as f32),
+            x,
+            "{}: {x} is not exact in f32",
+            c.name
+        );
+        x as f32
+    };
+    let (r, f, t) = match c.kind {
+        Kind::Cylinder => (exact(c.radius), exact(c.falloff), exact(c.tightness)),
+        _ => (c.radius as f32, c.falloff as f32, c.tightness as f32),
+    };
+    let (d0, n) = (exact(c.fade_distance), exact(c.fade_power));
+    let rule = FadeRule::PovRay37;
+    let built: Result<Box<dyn Attenuation<Real = f32, Point = Vec3>>, spotlight::Error> =
+        match c.kind {
+            Kind::Spot => SpotLight::builder(location, point_at)
+                .radius(r)
+                .falloff(f)
+                .tightness(t)
+                .fade(d0, n)
+                .fade_rule(rule)
+                .build()
+                .map(|l| Box::new(l) as _),
+            Kind::Cylinder => CylinderLight::builder(location, point_at)
+                .radius(r)
+                .falloff(f)
+                .tightness(t)
+                .fade(d0, n)
+                .fade_rule(rule)
+                .build()
+                .map(|l| Box::new(l) as _),
+            Kind::Point => PointLight::builder(location)
+                .fade(d0, n)
+                .fade_rule(rule)
+                .build()
+                .map(|l| Box::new(l) as _),
+        };
+    built.unwrap_or_else(|e| panic!("{}: building the f32 light failed: {e}", c.name))
+}
+
+fn cylinder_and_fade_cases() -> Vec<Case> {
+    let mut cases = load("cylinder_");
+    cases.extend(load("fade_"));
+    cases
+}
+
+#[test]
+fn fixture_set_contains_the_required_cylinder_and_fade_cases() {
+    let names: Vec<String> = cylinder_and_fade_cases()
+        .into_iter()
+        .map(|c| c.name)
+        .collect();
+    let missing: Vec<&&str> = REQUIRED_CYLINDER_AND_FADE_CASES
+        .iter()
+        .filter(|n| !names.iter().any(|m| m == **n))
+        .collect();
+    assert!(missing.is_empty(), "missing fixtures: {missing:?}");
+}
+
+#[test]
+fn f64_cylinder_and_fade_lights_match_povray_renders_within_16bit_quantization() {
+    let cases = cylinder_and_fade_cases();
+    let lights: Vec<_> = cases
+        .iter()
+        .map(|c| dlight(c, FadeRule::PovRay37))
+        .collect();
+    check_all(
+        "cylinder and fade, f64",
+        &cases,
+        QUANTIZATION + POVRAY_COLOUR_SLACK,
+        |index, row| lights[index].intensity(dvec(row.point)),
+    );
+}
+
+#[test]
+fn f32_cylinder_and_fade_lights_match_povray_renders_within_16bit_quantization() {
+    let cases = cylinder_and_fade_cases();
+    let lights: Vec<_> = cases.iter().map(light32).collect();
+    check_all(
+        "cylinder and fade, f32",
+        &cases,
+        QUANTIZATION + POVRAY_COLOUR_SLACK + F32_SLACK,
+        |index, row| f64::from(lights[index].intensity(vec3(row.point))),
+    );
+}
+
+#[test]
+fn batch_calls_match_povray_renders_like_the_scalar_calls() {
+    // Every row of a case in one intensity_points call (the f32 lights
+    // through the SIMD kernel of this CPU, tail and all), compared with
+    // the pixels the same way.
+    let cases = cylinder_and_fade_cases();
+    let mut batched: Vec<Vec<f64>> = Vec::new();
+    for case in &cases {
+        let light = light32(case);
+        let points: Vec<Vec3> = case.rows.iter().map(|r| vec3(r.point)).collect();
+        let mut out = vec![f32::NAN; points.len()];
+        light.intensity_points(&points, &mut out).unwrap();
+        batched.push(out.into_iter().map(f64::from).collect());
+    }
+    let row_index =
+        |case: &Case, row: &Row| case.rows.iter().position(|r| std::ptr::eq(r, row)).unwrap();
+    check_all(
+        "cylinder and fade, f32 batch",
+        &cases,
+        QUANTIZATION + POVRAY_COLOUR_SLACK + F32_SLACK,
+        |index, row| batched[index][row_index(&cases[index], row)],
+    );
+}
+
+#[test]
+fn zero_fade_distance_fixture_needs_the_povray_3_7_rule() {
+    // fade_point_d0_n2 is a 3.7 render: no fade. The default 3.8 rule
+    // gives D^(−2) there, which the pixels must reject.
+    let case = load("fade_point_d0_n2").remove(0);
+    let v37 = dlight(&case, FadeRule::PovRay37);
+    let v38 = dlight(&case, FadeRule::PovRay38);
+    for row in &case.rows {
+        let predicted = |a: f64| case.color * a * row.n_dot_l;
+        let d = length(sub(row.point, case.location));
+        assert!(
+            (predicted(v37.intensity(dvec(row.point))) - row.value()).abs()
+                <= QUANTIZATION + POVRAY_COLOUR_SLACK
+        );
+        // Every point of this case is more than 5 units away: D^(−2) < 1/25.
+        assert!(d > 5.0);
+        assert!(v38.intensity(dvec(row.point)) < 1.0 / 25.0);
+    }
+}
+
+#[test]
+fn light_direction_gives_the_fixtures_n_dot_l() {
+    // N·L as POV-Ray shaded it: towards the location for spot and point
+    // lights, along −axis for cylinder lights.
+    for case in all_cases() {
+        let d64 = dlight(&case, FadeRule::PovRay37);
+        let d32 = light32(&case);
+        for row in &case.rows {
+            let n = dvec(case.normal);
+            let n_dot_l = n.dot(d64.light_direction(dvec(row.point)));
+            assert!(
+                (n_dot_l - row.n_dot_l).abs() <= N_DOT_L_TOLERANCE,
+                "{}: point {:?}: N·L {}, light_direction gives {n_dot_l}",
+                case.name,
+                row.point,
+                row.n_dot_l
+            );
+            // f32: the f64 direction rounded, three roundings of 2^-24.
+            let n_dot_l = n.dot(d32.light_direction(vec3(row.point)).as_dvec3());
+            assert!(
+                (n_dot_l - row.n_dot_l).abs() <= 3.0 * f64::from(f32::EPSILON),
+                "{}: point {:?}: N·L {}, f32 light_direction gives {n_dot_l}",
+                case.name,
+                row.point,
+                row.n_dot_l
+            );
+        }
+    }
 }
