@@ -39,10 +39,11 @@ const POINTS_PER_LIGHT: usize = 4096;
 /// No power, a real power, an integer power: the issue's targets.
 const TIGHTNESS: [f32; 3] = [0.0, 7.3, 10.0];
 const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
-/// Timing: the median of this many samples, each at least
-/// [`MIN_SAMPLE`] long.
-const SAMPLES: usize = 21;
-const MIN_SAMPLE: Duration = Duration::from_millis(3);
+/// Timing: this many samples, each at least [`MIN_SAMPLE`] long. The
+/// machine is shared, so the fastest sample (short samples are often
+/// undisturbed) is the figure used; the median is shown beside it.
+const SAMPLES: usize = 41;
+const MIN_SAMPLE: Duration = Duration::from_millis(1);
 /// The issue's target sizes.
 const TARGET_POINTS: usize = 4096;
 const STREAM_POINTS: usize = 4 << 20;
@@ -338,6 +339,10 @@ struct Row {
     tightness: f32,
     timing: Timing,
     worst_abs: f64,
+    /// The worst of `error − spread` with the Precise tier's angle slack
+    /// (the same for every row, so rows compare): what angle slack does
+    /// not explain. A Precise row passes where it is at most 2^-20.
+    worst_excess: f64,
     worst_ratio: f64,
     over_tolerance: usize,
     worst_at: String,
@@ -350,7 +355,8 @@ fn measure(method: Method, cases: &[Case]) -> Row {
     let timing = time(&mut || eval.run(&mut outs), points);
     eval.run(&mut outs);
     let tier = method.tier();
-    let (mut worst_abs, mut worst_ratio, mut over_tolerance) = (0.0_f64, 0.0_f64, 0);
+    let (mut worst_abs, mut worst_excess, mut worst_ratio) = (0.0_f64, 0.0_f64, 0.0_f64);
+    let mut over_tolerance = 0;
     let mut worst_at = String::new();
     for (c, out) in cases.iter().zip(&outs) {
         let tolerances = if tier.abs == F32_FAST.abs {
@@ -363,6 +369,8 @@ fn measure(method: Method, cases: &[Case]) -> Row {
             let err = if err.is_nan() { f64::INFINITY } else { err };
             let ratio = err / tolerances[i];
             worst_abs = worst_abs.max(err);
+            let spread = c.tolerance_precise[i] - F32_PRECISE.abs;
+            worst_excess = worst_excess.max(err - spread);
             if ratio > 1.0 {
                 over_tolerance += 1;
             }
@@ -381,6 +389,7 @@ fn measure(method: Method, cases: &[Case]) -> Row {
         tightness: cases[0].tightness,
         timing,
         worst_abs,
+        worst_excess,
         worst_ratio,
         over_tolerance,
         worst_at,
@@ -401,24 +410,26 @@ fn table(rows: &[Row]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| kernel | tier | tightness | ns per point | points/s | vs naive f64 | worst abs error | worst error/tolerance |"
+        "| kernel | tier | tightness | ns per point | median | points/s | vs naive f64 | worst abs error | worst error − Precise spread | worst error/tolerance |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for r in rows {
         let naive = rows
             .iter()
             .find(|n| n.method == Method::NaiveF64 && n.tightness == r.tightness)
-            .map_or(f64::NAN, |n| n.timing.median);
+            .map_or(f64::NAN, |n| n.timing.min);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.2} | {:.3e} | {:.1}× | {:.2e} | {:.3} |",
+            "| {} | {} | {} | {:.2} | {:.2} | {:.3e} | {:.1}× | {:.2e} | {:.2e} | {:.3} |",
             r.method.kernel_name(),
             r.method.tier_name(),
             r.tightness,
+            r.timing.min,
             r.timing.median,
-            1e9 / r.timing.median,
-            naive / r.timing.median,
+            1e9 / r.timing.min,
+            naive / r.timing.min,
             r.worst_abs,
+            r.worst_excess.max(0.0),
             r.worst_ratio,
         );
     }
@@ -428,8 +439,9 @@ fn table(rows: &[Row]) -> String {
 /// One speed target: a ratio and the bound it must meet.
 struct Target {
     name: String,
+    /// By the fastest samples.
     ratio: f64,
-    ratio_of_min: f64,
+    ratio_of_medians: f64,
     bound: f64,
     /// `true`: the ratio must be at least `bound`; `false`: at most.
     at_least: bool,
@@ -443,11 +455,11 @@ impl Target {
             self.ratio <= self.bound
         };
         format!(
-            "{} {}: {:.2}× (fastest samples: {:.2}×), target {} {}×",
+            "{} {}: {:.2}× (medians: {:.2}×), target {} {}×",
             if pass { "PASS" } else { "FAIL" },
             self.name,
             self.ratio,
-            self.ratio_of_min,
+            self.ratio_of_medians,
             if self.at_least { "≥" } else { "≤" },
             self.bound
         )
@@ -477,9 +489,9 @@ fn batch_fn<'a>(l: &'a SpotLight, p: &'a Soa, out: &'a mut [f32]) -> impl FnMut(
     }
 }
 
-/// `a`'s time over `b`'s: `(by medians, by fastest samples)`.
+/// `a`'s time over `b`'s: `(by fastest samples, by medians)`.
 fn slower(a: Timing, b: Timing) -> (f64, f64) {
-    (a.median / b.median, a.min / b.min)
+    (a.min / b.min, a.median / b.median)
 }
 
 /// The issue's targets, on the plane scene (smooth band 30°–45°, about
@@ -510,16 +522,16 @@ fn targets() -> Vec<Target> {
         };
         let mut b = batch_fn(&light, &p, &mut out_b);
         let (tn, tk) = time_pair(&mut a, n, &mut b, n);
-        let (ratio, ratio_of_min) = slower(tn, tk);
+        let (ratio, ratio_of_medians) = slower(tn, tk);
         targets.push(Target {
             name: format!(
                 "{best:?} {} t={t} vs naive f64, {n} points ({:.2} vs {:.2} ns/point)",
                 tier_name(accuracy),
-                tk.median,
-                tn.median
+                tk.min,
+                tn.min
             ),
             ratio,
-            ratio_of_min,
+            ratio_of_medians,
             bound,
             at_least: true,
         });
@@ -546,16 +558,16 @@ fn targets() -> Vec<Target> {
             black_box(&mut out_b);
         };
         let (tn, tk) = time_pair(&mut a, n, &mut b, n);
-        let (ratio, ratio_of_min) = slower(tn, tk);
+        let (ratio, ratio_of_medians) = slower(tn, tk);
         targets.push(Target {
             name: format!(
                 "scalar `intensity` {} t={t} vs naive f64 ({:.2} vs {:.2} ns/point)",
                 tier_name(accuracy),
-                tk.median,
-                tn.median
+                tk.min,
+                tn.min
             ),
             ratio,
-            ratio_of_min,
+            ratio_of_medians,
             bound: 2.0,
             at_least: true,
         });
@@ -579,16 +591,16 @@ fn targets() -> Vec<Target> {
             };
             let mut b = batch_fn(&light, &sp, &mut out_b);
             let (tp, tk) = time_pair(&mut a, STREAM_POINTS, &mut b, STREAM_POINTS);
-            let (ratio, ratio_of_min) = slower(tk, tp);
+            let (ratio, ratio_of_medians) = slower(tk, tp);
             targets.push(Target {
                 name: format!(
                     "{best:?} {} t={t}, {STREAM_POINTS} points streamed, over the plain loop ({:.3} vs {:.3} ns/point)",
                     tier_name(accuracy),
-                    tk.median,
-                    tp.median
+                    tk.min,
+                    tp.min
                 ),
                 ratio,
-                ratio_of_min,
+                ratio_of_medians,
                 bound: 1.5,
                 at_least: false,
             });
@@ -606,16 +618,16 @@ fn targets() -> Vec<Target> {
         let mut a = batch_fn(&light, &p, &mut out_a);
         let mut b = batch_fn(&light, &grazing, &mut out_b);
         let (tu, tg) = time_pair(&mut a, n, &mut b, n);
-        let (ratio, ratio_of_min) = slower(tg, tu);
+        let (ratio, ratio_of_medians) = slower(tg, tu);
         targets.push(Target {
             name: format!(
                 "{best:?} {} t={t}, radius 95, all points at 89.99°, over the plane scene ({:.2} vs {:.2} ns/point)",
                 tier_name(accuracy),
-                tg.median,
-                tu.median
+                tg.min,
+                tu.min
             ),
             ratio,
-            ratio_of_min,
+            ratio_of_medians,
             bound: 1.2,
             at_least: false,
         });
@@ -642,13 +654,13 @@ fn plot(rows: &[Row], path: &std::path::Path) -> Result<(), Box<dyn std::error::
     root.fill(&WHITE)?;
     let (title, body) = root.split_vertically(36);
     title.titled(
-        "spotlight: time per point against worst error (random lights, 64 Ki points per row)",
+        "spotlight: time per point against worst error beyond the angle spread (random lights, 64 Ki points per row)",
         ("sans-serif", 20),
     )?;
-    let ns = rows.iter().map(|r| r.timing.median);
+    let ns = rows.iter().map(|r| r.timing.min);
     let (lo, hi) = ns.fold((f64::MAX, 0.0_f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
     let (x_lo, x_hi) = (lo / 1.5, hi * 2.5);
-    let err = |r: &Row| r.worst_abs.clamp(PLOT_ERROR_FLOOR, 10.0);
+    let err = |r: &Row| r.worst_excess.clamp(PLOT_ERROR_FLOOR, 10.0);
     let y_hi = rows.iter().map(err).fold(1e-3, f64::max) * 5.0;
     let colour = |m: Method| match m {
         Method::NaiveF64 => RGBColor(200, 0, 0),
@@ -675,12 +687,15 @@ fn plot(rows: &[Row], path: &std::path::Path) -> Result<(), Box<dyn std::error::
             )?;
         chart
             .configure_mesh()
-            .x_desc("ns per point (median)")
-            .y_desc("worst abs error")
+            .x_desc("ns per point (fastest sample)")
+            .y_desc("worst error − Precise spread")
             .y_label_formatter(&|y| format!("{y:.0e}"))
             .x_label_formatter(&|x| format!("{x:.2}"))
             .draw()?;
-        for (level, name) in [(2f64.powi(-20), "2^-20"), (2f64.powi(-12), "2^-12")] {
+        for (level, name) in [
+            (F32_PRECISE.abs, "2^-20: Precise absolute term"),
+            (F32_FAST.abs, "2^-12: Fast absolute term"),
+        ] {
             chart.draw_series(LineSeries::new(
                 [(x_lo, level), (x_hi, level)],
                 BLACK.mix(0.3),
@@ -698,7 +713,7 @@ fn plot(rows: &[Row], path: &std::path::Path) -> Result<(), Box<dyn std::error::
                 Method::Batch(_, Accuracy::Fast) | Method::Scalar(Accuracy::Fast)
             );
             let style = if fast { c.stroke_width(2) } else { c.filled() };
-            EmptyElement::at((r.timing.median, err(r)))
+            EmptyElement::at((r.timing.min, err(r)))
                 + Circle::new((0, 0), 4, style)
                 + Text::new(
                     r.method.short(),
@@ -720,8 +735,12 @@ fn main() {
     );
     println!(
         "Table: {LIGHTS} random lights × {POINTS_PER_LIGHT} points per tightness (issue 3's domain), \
-         timing = median of {SAMPLES} samples over all of them; error against the f64 reference; \
-         tolerance of the row's tier (baselines: Precise).\n"
+         timing = fastest of {SAMPLES} samples over all of them (median beside it); error against the f64 reference; \
+         tolerance of the row's tier (baselines: Precise). The raw worst abs error is dominated by points \
+         within the angle slack of a hard edge, where the tolerance is about 1; `error − spread` (with the Precise \
+         tier's angle slack θ·2^-20 + 2^-22 for every row, so that rows compare) is the part that slack does \
+         not explain: a Precise point passes when it is at most 2^-20 = 9.5e-7; Fast rows have more slack \
+         (θ·2^-16 + 2^-18) and an absolute term of 2^-12 = 2.4e-4.\n"
     );
     let mut rng = Rng::new(SEED);
     let mut rows = vec![];
@@ -753,7 +772,7 @@ fn main() {
 
     println!(
         "## Targets (plane scene: light 10 above a plane, radius {PLANE_RADIUS}, falloff {PLANE_FALLOFF}, \
-         {:.0}% of points lit; each ratio against its baseline timed in alternation, medians; informational)\n",
+         {:.0}% of points lit; each ratio against its baseline timed in alternation, by fastest samples; informational)\n",
         100.0 * common::lit_fraction(&plane_points(TARGET_POINTS, SEED))
     );
     let mut target_lines = String::new();
