@@ -384,15 +384,22 @@ impl Sweep {
     }
 }
 
-/// How closely scalar and batch must agree: the precise tier's angle slack
-/// (they see the angle through different roundings, with or without FMA,
-/// so at a hard edge they may fall on different sides) plus the tier's
-/// absolute error. For the precise tier this is the precise bound itself.
-fn agreement(w: Width, accuracy: Accuracy) -> Tier {
-    Tier {
-        abs: w.tier(accuracy).abs,
-        ..w.precise()
-    }
+/// How closely scalar and batch must agree. They see the angle through
+/// different roundings (with or without FMA), each within the precise
+/// tier's angle slack δ of the exact θ, and each value within the tier's
+/// absolute error; so they may differ by the exact attenuation's whole
+/// range over [θ − δ, θ + δ] (at a hard edge they fall on different sides;
+/// near 90° with a small tightness they straddle the exact value: fuzz
+/// crash 1 below) plus twice the absolute error.
+fn agreement(spot: &RefSpot, w: Width, accuracy: Accuracy, theta: Option<f64>) -> f64 {
+    let Some(theta) = theta else {
+        return 0.0;
+    };
+    let p = w.precise();
+    let delta = theta * p.angle_rel + p.angle_abs;
+    let inner = spot.at_angle((theta - delta).max(0.0));
+    let outer = spot.at_angle((theta + delta).min(PI));
+    (inner - outer).abs() + 2.0 * w.tier(accuracy).abs
 }
 
 /// What a sample's exact value is known to be, beyond the bound.
@@ -424,7 +431,7 @@ fn check_light(
         let tol: Vec<f64> = thetas.iter().map(|&t| exact.tolerance(tier, t)).collect();
         let agree: Vec<f64> = thetas
             .iter()
-            .map(|&t| exact.tolerance(agreement(w, accuracy), t))
+            .map(|&t| agreement(&exact.spot, w, accuracy, t))
             .collect();
         let group = format!("{name} {w:?} {accuracy:?}");
         let mut scalar = None;
@@ -648,7 +655,7 @@ fn check_cosines(sweep: &mut Sweep, name: &str, w: Width, p: &Params, cosines: &
                 let scalar = light.cos(c);
                 sweep.value(&s, "cos scalar", scalar, want, tol);
                 sweep.value(&s, &format!("cos batch {kernel:?}"), batch[i], want, tol);
-                let agree = exact.tolerance(agreement(w, accuracy), th);
+                let agree = agreement(&exact.spot, w, accuracy, th);
                 sweep.value(&s, "cos scalar vs batch", batch[i], scalar, agree);
                 if th.is_none() {
                     sweep.exact(&s, "cos scalar", scalar, 0.0);
@@ -1664,4 +1671,84 @@ proptest! {
         let (a64, b64, y64) = (f64::from(a), f64::from(b), f64::from(y));
         check_smoothstep(a64, b64, y64, f64::from(smoothstep(a, b, y)), SMOOTHSTEP_F32_TOLERANCE)?;
     }
+}
+
+// ---------------------------------------------------------------------------
+// Inputs found by the fuzzer (`fuzz/fuzz_targets/evaluate.rs`), byte for
+// byte, decoded the way the target decodes them.
+// ---------------------------------------------------------------------------
+
+/// Each crash: what it showed, and its bytes.
+const FUZZ_CRASHES: [(&str, &[u8]); 1] = [(
+    // F32, precise, AVX2: a light along +x, a point 4e-15 rad short of 90°
+    // with tightness 0.058, where the exact value 0.145 lies between 0 (just
+    // past 90°) and 0.46 (at the precise slack 1.7e-6 rad inside). The
+    // scalar path gave 0.045, the batch 0.236: both within the bound of the
+    // exact value, on opposite sides of it, so further apart than the
+    // one-sided precise bound. Not a crate bug; the agreement check now
+    // allows the two-sided range (see `agreement`).
+    "scalar and batch straddle the exact value near 90° with tightness 0.058",
+    &[
+        200, 200, 0, 200, 200, 0, 0, 30, 49, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 30, 0,
+        0, 0, 10, 10, 255, 110, 110, 110, 61, 79, 255, 255, 110, 61, 0, 0, 0, 0, 0, 0, 200, 200,
+        192, 200, 200, 200, 0, 200, 45, 1, 0, 0, 0, 0, 0, 0, 9, 0, 44, 255, 0, 0, 255, 245, 255,
+        14, 255, 0, 200, 58, 10, 58, 255, 9, 30, 30, 30, 255, 9, 30, 30, 30,
+    ],
+)];
+
+/// A fuzz input as the target reads it: flag byte (bit 0: f64), then floats
+/// of that width: location, point_at, radius, falloff, tightness, then
+/// point triples (each also as an offset of 1e-3 from the light, and the
+/// light itself last) and the same floats as cosines.
+fn decode_fuzz_input(data: &[u8]) -> Option<(Width, Params, Vec<[f64; 3]>, Vec<f64>)> {
+    let (&flags, rest) = data.split_first()?;
+    let w = if flags & 1 == 0 {
+        Width::F32
+    } else {
+        Width::F64
+    };
+    let v: Vec<f64> = match w {
+        Width::F32 => rest
+            .chunks_exact(4)
+            .map(|c| f64::from(f32::from_le_bytes(c.try_into().unwrap())))
+            .collect(),
+        Width::F64 => rest
+            .chunks_exact(8)
+            .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+            .collect(),
+    };
+    if v.len() < 9 {
+        return None;
+    }
+    let (p, tail) = v.split_at(9);
+    let params = Params::cone([p[0], p[1], p[2]], [p[3], p[4], p[5]], p[6], p[7], p[8]);
+    let mut points: Vec<[f64; 3]> = tail.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let n = points.len();
+    for i in 0..n {
+        let q = points[i];
+        points.push(w.round3([0, 1, 2].map(|k| params.location[k] + q[k] * 1e-3)));
+    }
+    points.push(params.location);
+    Some((w, params, points, tail.to_vec()))
+}
+
+#[test]
+fn fuzz_crashes_hold_every_invariant() {
+    let mut sweep = Sweep::default();
+    for (what, bytes) in FUZZ_CRASHES {
+        let (w, p, points, cosines) = decode_fuzz_input(bytes).expect("a whole light");
+        println!("fuzz crash: {what}: {w:?} {p:?}");
+        let allowed = allowed_errors(w, &p);
+        for result in build_all_ways(w, &p) {
+            match result {
+                Ok(_) => assert!(allowed.is_empty(), "{what}: built, must fail: {allowed:?}"),
+                Err(e) => assert!(allowed.contains(&e), "{what}: {e:?} not in {allowed:?}"),
+            }
+        }
+        if allowed.is_empty() {
+            check_light(&mut sweep, what, w, &p, &points, &known_dark);
+            check_cosines(&mut sweep, what, w, &p, &cosines);
+        }
+    }
+    sweep.finish("fuzz_crashes");
 }
