@@ -420,7 +420,7 @@ fn table(rows: &[Row]) -> String {
             .map_or(f64::NAN, |n| n.timing.min);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.2} | {:.2} | {:.3e} | {:.1}× | {:.2e} | {:.2e} | {:.3} |",
+            "| {} | {} | {} | {:.2} | {:.2} | {:.3e} | {:.1}× | {:.2e} | {:.2e} | {:.6} |",
             r.method.kernel_name(),
             r.method.tier_name(),
             r.tightness,
@@ -740,7 +740,8 @@ fn main() {
          within the angle slack of a hard edge, where the tolerance is about 1; `error − spread` (with the Precise \
          tier's angle slack θ·2^-20 + 2^-22 for every row, so that rows compare) is the part that slack does \
          not explain: a Precise point passes when it is at most 2^-20 = 9.5e-7; Fast rows have more slack \
-         (θ·2^-16 + 2^-18) and an absolute term of 2^-12 = 2.4e-4.\n"
+         (θ·2^-16 + 2^-18) and an absolute term of 2^-12 = 2.4e-4. A worst error/tolerance of \
+         0.999999 is a point within the angle slack of a hard edge (error 1, tolerance 1 + 2^-20).\n"
     );
     let mut rng = Rng::new(SEED);
     let mut rows = vec![];
