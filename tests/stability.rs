@@ -306,10 +306,13 @@ struct Sweep {
     failures: usize,
     report: String,
     worst: std::collections::BTreeMap<String, Worst>,
+    summary: std::collections::BTreeMap<String, Worst>,
 }
 
 /// Everything a check needs to say where it failed.
 struct Sample<'a> {
+    /// Width and tier, such as "F32 Precise": the summary's key.
+    tier: &'a str,
     group: &'a str,
     case: &'a dyn std::fmt::Debug,
     point: [f64; 3],
@@ -343,11 +346,21 @@ impl Sweep {
         } else {
             f64::INFINITY
         };
-        let key = format!("{} {path}", s.group);
-        let w = self.worst.entry(key).or_default();
-        if ratio > w.ratio || w.at.is_empty() {
-            w.ratio = w.ratio.max(ratio);
-            w.at = format!("{:?} θ={:?} point {:?}", s.case, s.theta, s.point);
+        let at = || format!("{:?} θ={:?} point {:?}", s.case, s.theta, s.point);
+        let kind = if path.contains("vs batch") {
+            "scalar vs batch agreement"
+        } else {
+            "error vs exact"
+        };
+        for (map, key) in [
+            (&mut self.worst, format!("{} {path}", s.group)),
+            (&mut self.summary, format!("{} {kind}", s.tier)),
+        ] {
+            let w = map.entry(key).or_default();
+            if ratio > w.ratio || w.at.is_empty() {
+                w.ratio = w.ratio.max(ratio);
+                w.at = at();
+            }
         }
     }
 
@@ -362,11 +375,20 @@ impl Sweep {
         }
     }
 
-    /// Prints the worst ratios and fails on any failure.
+    /// Prints the worst ratio per tier (and, with `STABILITY_DETAIL` set,
+    /// per case and path) and fails on any failure.
     fn finish(self, name: &str) {
-        for (key, w) in &self.worst {
+        if std::env::var_os("STABILITY_DETAIL").is_some() {
+            for (key, w) in &self.worst {
+                println!(
+                    "{name}: {key}: worst error/tolerance {:.3e}  at {}",
+                    w.ratio, w.at
+                );
+            }
+        }
+        for (key, w) in &self.summary {
             println!(
-                "{name}: {key}: worst error/tolerance {:.3e}  at {}",
+                "SUMMARY {name}: {key}: worst error/tolerance {:.3e}  at {}",
                 w.ratio, w.at
             );
         }
@@ -433,7 +455,8 @@ fn check_light(
             .iter()
             .map(|&t| agreement(&exact.spot, w, accuracy, t))
             .collect();
-        let group = format!("{name} {w:?} {accuracy:?}");
+        let tier_name = format!("{w:?} {accuracy:?}");
+        let group = format!("{name} {tier_name}");
         let mut scalar = None;
         for kernel in Kernel::supported() {
             let light = Light::build(w, p, accuracy, kernel).unwrap();
@@ -444,6 +467,7 @@ fn check_light(
             let kernel_path = format!("batch {kernel:?}");
             for i in 0..points.len() {
                 let s = Sample {
+                    tier: &tier_name,
                     group: &group,
                     case: p,
                     point: points[i],
@@ -638,13 +662,15 @@ fn check_cosines(sweep: &mut Sweep, name: &str, w: Width, p: &Params, cosines: &
     let theta = |c: f64| (c > 0.0).then(|| c.min(1.0).acos());
     for accuracy in TIERS {
         let tier = w.tier(accuracy);
-        let group = format!("{name} {w:?} {accuracy:?}");
+        let tier_name = format!("{w:?} {accuracy:?}");
+        let group = format!("{name} {tier_name}");
         for kernel in Kernel::supported() {
             let light = Light::build(w, p, accuracy, kernel).unwrap();
             let batch = light.cos_batch(cosines);
             for (i, &c) in cosines.iter().enumerate() {
                 let th = theta(c);
                 let s = Sample {
+                    tier: &tier_name,
                     group: &group,
                     case: p,
                     point: [c, f64::NAN, f64::NAN],
@@ -1092,9 +1118,6 @@ fn extreme_geometry_stays_finite_in_range_and_within_bound() {
                 let mut items = case.points.clone();
                 let len = items.len();
                 items.rotate_left(rotation % len);
-                // Until the crate bug of `dspotlight_offsets_from_2_pow_1023_up_keep_their_angle`
-                // is fixed, that test covers the points it affects.
-                items.retain(|(q, _)| !hits_huge_offset_bug(w, case.params.location, *q));
                 let (points, known): (Vec<_>, Vec<_>) = items.into_iter().unzip();
                 let known = |i: usize, theta: Option<f64>| match known[i] {
                     Known::Bound => known_dark(i, theta),
@@ -1108,24 +1131,12 @@ fn extreme_geometry_stays_finite_in_range_and_within_bound() {
     sweep.finish("extreme_geometry");
 }
 
-/// Whether `DSpotLight`'s robust path meets the crate bug of
-/// [`dspotlight_offsets_from_2_pow_1023_up_keep_their_angle`]: an offset
-/// (halved first if it overflows) with a component of magnitude 2^1023 or
-/// more.
-fn hits_huge_offset_bug(w: Width, location: [f64; 3], point: [f64; 3]) -> bool {
-    let mut d = [0, 1, 2].map(|i| point[i] - location[i]);
-    if d.iter().any(|c| c.is_infinite()) {
-        d = [0, 1, 2].map(|i| point[i] / 2.0 - location[i] / 2.0);
-    }
-    w == Width::F64 && d.iter().any(|c| c.abs() >= 2f64.powi(1023))
-}
-
-/// Crate bug found by the extreme-geometry sweep: for an offset whose
-/// largest component is 2^1023 or more, `spot_robust` scales by
-/// `pow2i(-1023)`, which is below the normal range and comes out as 0, so
-/// every such point gets 0 (scalar and batch, every kernel and tier).
+/// Regression test for a crate bug the extreme-geometry sweep found in
+/// 00a282a: for an offset whose largest component is 2^1023 or more, the
+/// robust path scaled by `pow2i(-1023)`, which is below the normal range and
+/// came out as 0, so every such point got 0 (scalar and batch, every kernel
+/// and tier). Fixed in 44597ba (`scaled_offset` scales with `scalbn`).
 #[test]
-#[ignore = "crate bug: DSpotLight gives 0 for offsets >= 2^1023 (spot_robust scales by pow2i(-1023) = 0)"]
 fn dspotlight_offsets_from_2_pow_1023_up_keep_their_angle() {
     let max = f64::MAX;
     let cases = [
@@ -1534,9 +1545,7 @@ fn check_hostile(w: Width, h: &Hostile) -> Result<(), TestCaseError> {
     }
     if allowed.is_empty() {
         let mut sweep = Sweep::default();
-        let mut points = h.points();
-        // The crate bug of `dspotlight_offsets_from_2_pow_1023_up_keep_their_angle`.
-        points.retain(|&q| !hits_huge_offset_bug(w, w.round3(p.location), w.round3(q)));
+        let points = h.points();
         check_light(&mut sweep, "arbitrary", w, p, &points, &known_dark);
         check_cosines(&mut sweep, "arbitrary", w, p, &h.cosines);
         prop_assert!(sweep.failures == 0, "{}", sweep.report);

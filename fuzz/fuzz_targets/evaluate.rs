@@ -165,17 +165,6 @@ fn angle(spot: &RefSpot, p: [f64; 3]) -> Option<f64> {
     Some((c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt().atan2(k))
 }
 
-/// Known crate bug (tests/stability.rs,
-/// `dspotlight_offsets_from_2_pow_1023_up_keep_their_angle`): skipped so the
-/// fuzzer looks for new ones. Remove once fixed.
-fn known_huge_offset_bug(w: Width, l: [f64; 3], p: [f64; 3]) -> bool {
-    let mut d = [0, 1, 2].map(|i| p[i] - l[i]);
-    if d.iter().any(|c| c.is_infinite()) {
-        d = [0, 1, 2].map(|i| p[i] / 2.0 - l[i] / 2.0);
-    }
-    w == Width::F64 && d.iter().any(|c| c.abs() >= 2f64.powi(1023))
-}
-
 /// The errors these parameters may be rejected with.
 fn allowed_errors(v: &[f64]) -> Vec<Error> {
     const NAMES: [&str; 9] = [
@@ -323,7 +312,6 @@ fuzz_target!(|data: &[u8]| {
             Width::F64 => near,
         });
     }
-    points.retain(|&p| !known_huge_offset_bug(w, l, p));
     points.push(l);
 
     let (batch, via_points) = light.batch(&points);
