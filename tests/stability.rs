@@ -1705,11 +1705,14 @@ const FUZZ_CRASHES: [(&str, &[u8]); 1] = [(
     ],
 )];
 
+/// A decoded fuzz input: the light's width and parameters, points, cosines.
+type FuzzInput = (Width, Params, Vec<[f64; 3]>, Vec<f64>);
+
 /// A fuzz input as the target reads it: flag byte (bit 0: f64), then floats
 /// of that width: location, point_at, radius, falloff, tightness, then
 /// point triples (each also as an offset of 1e-3 from the light, and the
 /// light itself last) and the same floats as cosines.
-fn decode_fuzz_input(data: &[u8]) -> Option<(Width, Params, Vec<[f64; 3]>, Vec<f64>)> {
+fn decode_fuzz_input(data: &[u8]) -> Option<FuzzInput> {
     let (&flags, rest) = data.split_first()?;
     let w = if flags & 1 == 0 {
         Width::F32
