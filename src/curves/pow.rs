@@ -16,6 +16,11 @@ use crate::real::{KernelReal, Real};
 /// subnormal paths of the FPU.
 pub(crate) const EXP2_FLUSH: f64 = -64.0;
 
+/// `2^EXP2_FLUSH`, as a literal: a `libm::exp2` call here would run once
+/// per chunk (it is not `const`), and cost a function call with every
+/// vector register spilled around it.
+const EXP2_FLUSH_VALUE: f64 = 5.421_010_862_427_522e-20;
+
 /// The two polynomial tables of one accuracy tier.
 #[derive(Clone, Copy)]
 pub(crate) struct PowTables {
@@ -55,7 +60,7 @@ fn horner<V: Lanes>(x: V, coefficients: &[f64]) -> V {
 #[inline(always)]
 pub(crate) fn log2_one_minus<V: Lanes>(v: V, tables: &PowTables) -> V {
     let one = V::splat(V::Real::ONE);
-    let y = (one - v).max(V::splat(V::Real::from_f64(libm::exp2(EXP2_FLUSH))));
+    let y = (one - v).max(V::splat(V::Real::from_f64(EXP2_FLUSH_VALUE)));
     // y = fl(1 − v) misses `lost`, which is exact (both subtractions are
     // exact by Sterbenz's lemma); log(y + lost) ≈ log y + lost / y, and
     // 1/y ≈ 2 − y is close enough for a term this small.
@@ -126,4 +131,14 @@ pub(crate) fn exp2_nonpositive<V: Lanes>(z: V, tables: &PowTables) -> V {
 #[inline(always)]
 pub(crate) fn pow_one_minus<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
     exp2_nonpositive(t * log2_one_minus(v, tables), tables)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{EXP2_FLUSH, EXP2_FLUSH_VALUE};
+
+    #[test]
+    fn flush_value_is_two_to_the_flush_exponent() {
+        assert_eq!(EXP2_FLUSH_VALUE, libm::exp2(EXP2_FLUSH));
+    }
 }
