@@ -530,43 +530,64 @@ fn spotlight_f32_matches_povray_renders_within_16bit_quantization() {
 
 // --- every light type, through the Attenuation trait ------------------------
 
-/// The case's light in f64, as a trait object, with POV-Ray 3.7's fade rule
-/// (the renders are 3.7's).
-fn dlight(c: &Case, rule: FadeRule) -> Box<dyn Attenuation<Real = f64, Point = DVec3>> {
-    let (location, point_at) = (dvec(c.location), dvec(c.point_at));
-    let (d0, n) = (c.fade_distance, c.fade_power);
-    let built: Result<Box<dyn Attenuation<Real = f64, Point = DVec3>>, spotlight::Error> =
-        match c.kind {
-            Kind::Spot => DSpotLight::builder(location, point_at)
-                .radius(c.radius)
-                .falloff(c.falloff)
-                .tightness(c.tightness)
-                .fade(d0, n)
-                .fade_rule(rule)
-                .build()
-                .map(|l| Box::new(l) as _),
-            Kind::Cylinder => DCylinderLight::builder(location, point_at)
-                .radius(c.radius)
-                .falloff(c.falloff)
-                .tightness(c.tightness)
-                .fade(d0, n)
-                .fade_rule(rule)
-                .build()
-                .map(|l| Box::new(l) as _),
-            Kind::Point => DPointLight::builder(location)
-                .fade(d0, n)
-                .fade_rule(rule)
-                .build()
-                .map(|l| Box::new(l) as _),
-        };
-    built.unwrap_or_else(|e| panic!("{}: building the f64 light failed: {e}", c.name))
+/// A spot or cylinder light of type `$T`, built and boxed.
+macro_rules! axis_case {
+    ($T:ident, $location:expr, $point_at:expr, [$r:expr, $f:expr, $t:expr, $d0:expr, $n:expr], $rule:expr) => {
+        $T::builder($location, $point_at)
+            .radius($r)
+            .falloff($f)
+            .tightness($t)
+            .fade($d0, $n)
+            .fade_rule($rule)
+            .build()
+            .map(|l| Box::new(l) as _)
+    };
 }
 
-/// The case's light in f32, as a trait object (3.7's fade rule). The
+/// The case's light as a trait object in the width of `$V`, with `$rule`:
+/// the same builder calls for every light type and both widths.
+macro_rules! case_light {
+    ($c:expr, $rule:expr, [$r:expr, $f:expr, $t:expr, $d0:expr, $n:expr], $V:ident,
+     $Spot:ident, $Cylinder:ident, $Point:ident) => {{
+        let c: &Case = $c;
+        let to = |p: [f64; 3]| $V::from_array(p.map(|x| x as _));
+        let (location, point_at) = (to(c.location), to(c.point_at));
+        let built: Result<Box<dyn Attenuation<Real = _, Point = $V>>, spotlight::Error> =
+            match c.kind {
+                Kind::Spot => axis_case!($Spot, location, point_at, [$r, $f, $t, $d0, $n], $rule),
+                Kind::Cylinder => {
+                    axis_case!($Cylinder, location, point_at, [$r, $f, $t, $d0, $n], $rule)
+                }
+                Kind::Point => $Point::builder(location)
+                    .fade($d0, $n)
+                    .fade_rule($rule)
+                    .build()
+                    .map(|l| Box::new(l) as _),
+            };
+        built.unwrap_or_else(|e| panic!("{}: building the light failed: {e}", c.name))
+    }};
+}
+
+/// The case's light in f64, as a trait object.
+fn dlight(c: &Case, rule: FadeRule) -> Box<dyn Attenuation<Real = f64, Point = DVec3>> {
+    let (r, f, t) = (c.radius, c.falloff, c.tightness);
+    let (d0, n) = (c.fade_distance, c.fade_power);
+    case_light!(
+        c,
+        rule,
+        [r, f, t, d0, n],
+        DVec3,
+        DSpotLight,
+        DCylinderLight,
+        DPointLight
+    )
+}
+
+/// The case's light in f32, as a trait object, with POV-Ray 3.7's fade
+/// rule (the renders are 3.7's). Points, locations, targets and the
 /// cylinder and fade parameters of the fixtures are exact in f32 (checked);
 /// spot angles are rounded, as in the spotlight test above.
 fn light32(c: &Case) -> Box<dyn Attenuation<Real = f32, Point = Vec3>> {
-    let (location, point_at) = (vec3(c.location), vec3(c.point_at));
     let exact = |x: f64| {
         assert_eq!(
             f64::from(x as f32),
@@ -576,37 +597,22 @@ fn light32(c: &Case) -> Box<dyn Attenuation<Real = f32, Point = Vec3>> {
         );
         x as f32
     };
+    // `vec3` asserts that the location and target are exact in f32.
+    let _ = (vec3(c.location), vec3(c.point_at));
     let (r, f, t) = match c.kind {
         Kind::Cylinder => (exact(c.radius), exact(c.falloff), exact(c.tightness)),
         _ => (c.radius as f32, c.falloff as f32, c.tightness as f32),
     };
     let (d0, n) = (exact(c.fade_distance), exact(c.fade_power));
-    let rule = FadeRule::PovRay37;
-    let built: Result<Box<dyn Attenuation<Real = f32, Point = Vec3>>, spotlight::Error> =
-        match c.kind {
-            Kind::Spot => SpotLight::builder(location, point_at)
-                .radius(r)
-                .falloff(f)
-                .tightness(t)
-                .fade(d0, n)
-                .fade_rule(rule)
-                .build()
-                .map(|l| Box::new(l) as _),
-            Kind::Cylinder => CylinderLight::builder(location, point_at)
-                .radius(r)
-                .falloff(f)
-                .tightness(t)
-                .fade(d0, n)
-                .fade_rule(rule)
-                .build()
-                .map(|l| Box::new(l) as _),
-            Kind::Point => PointLight::builder(location)
-                .fade(d0, n)
-                .fade_rule(rule)
-                .build()
-                .map(|l| Box::new(l) as _),
-        };
-    built.unwrap_or_else(|e| panic!("{}: building the f32 light failed: {e}", c.name))
+    case_light!(
+        c,
+        FadeRule::PovRay37,
+        [r, f, t, d0, n],
+        Vec3,
+        SpotLight,
+        CylinderLight,
+        PointLight
+    )
 }
 
 fn cylinder_and_fade_cases() -> Vec<Case> {

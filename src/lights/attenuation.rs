@@ -4,10 +4,10 @@
 //! light's own macro calls.
 
 use super::fade::{FadeParams, FadeRule};
-use super::vector::unit_direction;
+use super::vector::{finite3, unit_direction};
 use crate::accuracy::Accuracy;
 use crate::batch::Kernel;
-use crate::error::Error;
+use crate::error::{finite, non_negative, Error};
 use crate::real::Real;
 
 /// What every light computes: the attenuation (a multiplier of the light's
@@ -199,14 +199,15 @@ pub(crate) use option_setters;
 
 /// The methods every light has besides its shape's getters: the option
 /// getters and the evaluation methods, and the [`Attenuation`]
-/// implementation forwarding to them. The light has fields `options`,
-/// `kernel`, `model` and `exact`, and an inherent `light_direction`.
+/// implementation forwarding to them. The light has fields `given` (its
+/// builder, whose `options` field holds the shared options), `kernel`,
+/// `model` and `exact`, and an inherent `light_direction`.
 macro_rules! light_methods {
     ($Light:ident, $F:ident, $V:ident) => {
         impl $Light {
             /// The accuracy tier.
             pub fn accuracy(&self) -> Accuracy {
-                self.options.accuracy
+                self.given.options.accuracy
             }
             /// The kernel the batch calls run.
             pub fn kernel(&self) -> Kernel {
@@ -214,15 +215,15 @@ macro_rules! light_methods {
             }
             /// POV-Ray's `fade_distance`, as given (0 without fade).
             pub fn fade_distance(&self) -> $F {
-                self.options.fade_distance
+                self.given.options.fade_distance
             }
             /// POV-Ray's `fade_power`, as given (0 without fade).
             pub fn fade_power(&self) -> $F {
-                self.options.fade_power
+                self.given.options.fade_power
             }
             /// Which POV-Ray version's fade the light follows.
             pub fn fade_rule(&self) -> FadeRule {
-                self.options.fade_rule
+                self.given.options.fade_rule
             }
 
             /// The attenuation at a surface point: a multiplier of the
@@ -315,36 +316,71 @@ macro_rules! light_methods {
 }
 pub(crate) use light_methods;
 
+/// A spot or cylinder light's parameters, checked, in `f64`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct AxisParams {
+    pub(crate) location: [f64; 3],
+    /// Unit vector from the location towards `point_at`.
+    pub(crate) axis: [f64; 3],
+    pub(crate) radius: f64,
+    pub(crate) falloff: f64,
+    pub(crate) tightness: f64,
+    pub(crate) fast: bool,
+    pub(crate) fade: FadeParams,
+}
+
+impl AxisParams {
+    /// Checks what every light with an axis needs: everything finite,
+    /// tightness not negative, `point_at != location`.
+    pub(crate) fn new(
+        location: [f64; 3],
+        point_at: [f64; 3],
+        [radius, falloff, tightness]: [f64; 3],
+        fast: bool,
+        fade: FadeParams,
+    ) -> Result<Self, Error> {
+        let location = finite3(["location.x", "location.y", "location.z"], location)?;
+        let point_at = finite3(["point_at.x", "point_at.y", "point_at.z"], point_at)?;
+        let radius = finite("radius", radius)?;
+        let falloff = finite("falloff", falloff)?;
+        let tightness = non_negative("tightness", tightness)?;
+        let axis = unit_direction(location, point_at).ok_or(Error::NoAxis { point: location })?;
+        Ok(AxisParams {
+            location,
+            axis,
+            radius,
+            falloff,
+            tightness,
+            fast,
+            fade,
+        })
+    }
+}
+
 /// A light with an axis (spot or cylinder) and its builder for one float
 /// width: the struct, the builder with `radius`, `falloff`, `tightness` and
 /// the shared options, `new`, `builder`, the getters, and
 /// [`light_methods!`]. The caller adds `light_direction` (and anything
 /// else the light has) in its own `impl`.
 ///
-/// `$Params::new(location, point_at, radius, falloff, tightness, fast,
-/// fade)` checks the parameters in `f64`; `$Model::new(&params)` builds the
-/// kernels' model in any float type.
+/// The parameters are checked by [`AxisParams::new`], then by the light's
+/// own `check(&AxisParams) -> Result<(), Error>`; `$Model::new(&params)`
+/// builds the kernels' model in any float type.
 macro_rules! axis_light {
     (
         $(#[$meta:meta])*
         $Light:ident, $Builder:ident, $F:ident, $V:ident;
-        $Params:ident, $Model:ident;
-        defaults $radius:expr, $falloff:expr, $tightness:expr, $defaults_doc:literal;
-        radius $radius_doc:literal;
-        falloff $falloff_doc:literal;
-        tightness $tightness_doc:literal;
+        $Model:ident, check $check:path;
+        defaults $defaults_doc:literal;
+        $($param:ident = $default:expr, $param_doc:literal;)*
         $(#[$new_doc:meta])*
         new
     ) => {
         $(#[$meta])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct $Light {
-            location: glam::$V,
-            point_at: glam::$V,
-            radius: $F,
-            falloff: $F,
-            tightness: $F,
-            options: Options<$F>,
+            /// The parameters as given.
+            given: $Builder,
             kernel: Kernel,
             model: $Model<$F>,
             /// The same light in `f64`, for the robust path.
@@ -358,28 +394,18 @@ macro_rules! axis_light {
         pub struct $Builder {
             location: glam::$V,
             point_at: glam::$V,
-            radius: $F,
-            falloff: $F,
-            tightness: $F,
+            $($param: $F,)*
             options: Options<$F>,
         }
 
         impl $Builder {
-            #[doc = concat!("Sets the radius: ", $radius_doc, ".")]
-            pub fn radius(mut self, radius: $F) -> Self {
-                self.radius = radius;
-                self
-            }
-            #[doc = concat!("Sets the falloff: ", $falloff_doc, ".")]
-            pub fn falloff(mut self, falloff: $F) -> Self {
-                self.falloff = falloff;
-                self
-            }
-            #[doc = concat!("Sets the tightness: ", $tightness_doc, ".")]
-            pub fn tightness(mut self, tightness: $F) -> Self {
-                self.tightness = tightness;
-                self
-            }
+            $(
+                #[doc = concat!("Sets the ", stringify!($param), ": ", $param_doc, ".")]
+                pub fn $param(mut self, $param: $F) -> Self {
+                    self.$param = $param;
+                    self
+                }
+            )*
             crate::lights::attenuation::option_setters!($F);
             /// Checks the parameters and computes everything that depends
             /// only on the light.
@@ -393,22 +419,16 @@ macro_rules! axis_light {
             /// `point_at == location`.
             pub fn build(self) -> Result<$Light, Error> {
                 let kernel = self.options.kernel()?;
-                let params = $Params::new(
+                let params = crate::lights::attenuation::AxisParams::new(
                     self.location.to_array().map(f64::from),
                     self.point_at.to_array().map(f64::from),
-                    f64::from(self.radius),
-                    f64::from(self.falloff),
-                    f64::from(self.tightness),
+                    [f64::from(self.radius), f64::from(self.falloff), f64::from(self.tightness)],
                     self.options.fast(),
                     self.options.fade()?,
                 )?;
+                $check(&params)?;
                 Ok($Light {
-                    location: self.location,
-                    point_at: self.point_at,
-                    radius: self.radius,
-                    falloff: self.falloff,
-                    tightness: self.tightness,
-                    options: self.options,
+                    given: self,
                     kernel,
                     model: $Model::new(&params),
                     exact: $Model::new(&params),
@@ -431,38 +451,30 @@ macro_rules! axis_light {
                 $Builder {
                     location,
                     point_at,
-                    radius: $radius as $F,
-                    falloff: $falloff as $F,
-                    tightness: $tightness as $F,
+                    $($param: $default as $F,)*
                     options: Options::new(),
                 }
             }
 
             /// Where the light is.
             pub fn location(&self) -> glam::$V {
-                self.location
+                self.given.location
             }
             /// The point the axis runs through.
             pub fn point_at(&self) -> glam::$V {
-                self.point_at
+                self.given.point_at
             }
             /// The unit axis, from the location towards `point_at`
             /// (computed in `f64`, then rounded).
             pub fn axis(&self) -> glam::$V {
                 glam::$V::from_array(self.model.axis)
             }
-            #[doc = concat!("The radius, as given: ", $radius_doc, ".")]
-            pub fn radius(&self) -> $F {
-                self.radius
-            }
-            #[doc = concat!("The falloff, as given: ", $falloff_doc, ".")]
-            pub fn falloff(&self) -> $F {
-                self.falloff
-            }
-            #[doc = concat!("The tightness, as given: ", $tightness_doc, ".")]
-            pub fn tightness(&self) -> $F {
-                self.tightness
-            }
+            $(
+                #[doc = concat!("The ", stringify!($param), ", as given: ", $param_doc, ".")]
+                pub fn $param(&self) -> $F {
+                    self.given.$param
+                }
+            )*
         }
 
         crate::lights::attenuation::light_methods!($Light, $F, $V);

@@ -39,8 +39,8 @@ macro_rules! point_light {
         $(#[$meta])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct $Light {
-            location: glam::$V,
-            options: Options<$F>,
+            /// The parameters as given.
+            given: $Builder,
             kernel: Kernel,
             model: PointModel<$F>,
             /// The same light in `f64`, for the robust path.
@@ -75,8 +75,7 @@ macro_rules! point_light {
                 let fade = self.options.fade()?;
                 let fast = self.options.fast();
                 Ok($Light {
-                    location: self.location,
-                    options: self.options,
+                    given: self,
                     kernel,
                     model: PointModel::new(location, fast, &fade),
                     exact: PointModel::new(location, fast, &fade),
@@ -105,7 +104,7 @@ macro_rules! point_light {
 
             /// Where the light is.
             pub fn location(&self) -> glam::$V {
-                self.location
+                self.given.location
             }
 
             /// The unit vector from `point` towards the light's location,

@@ -3,9 +3,11 @@
 //! `u = ρ / falloff`, the shared profile, and the fade at `k`.
 
 use super::fade::FadeLanes;
-use super::{dispatch, scaled_offset, shade, Chunk, LightKernel, ProfileLanes, WithProfile};
+use super::{
+    axial_geometry, dispatch, light_kernel, scaled_offset, shade, AxialGeometry, ProfileLanes,
+    WithProfile,
+};
 use crate::batch::lanes::Lanes;
-use crate::batch::BatchReal;
 use crate::lights::cylinder::CylinderModel;
 use crate::real::Real;
 
@@ -57,21 +59,16 @@ fn cylinder_shade<V: Lanes, const BAND: u8, const POWER: u8>(
 #[inline(always)]
 fn cylinder_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
     c: &CylinderLanes<V>,
-    [dx, dy, dz]: [V; 3],
+    d: [V; 3],
 ) -> (V, u64) {
-    let [ax, ay, az] = c.axis;
     let zero = V::splat(V::Real::ZERO);
-    let all_lanes = u64::MAX >> (64 - V::WIDTH);
-
-    let k = dz.mul_add(az, dy.mul_add(ay, dx * ax));
-    let dist2 = dz.mul_add(dz, dy.mul_add(dy, dx * dx));
-    let cx = dy * az - dz * ay;
-    let cy = dz * ax - dx * az;
-    let cz = dx * ay - dy * ax;
-    let perp2 = cz.mul_add(cz, cy.mul_add(cy, cx * cx));
-
-    let safe = V::and(c.min_dist2.le(dist2), dist2.le(c.max_dist2));
-    let slow = V::bitmask(safe) ^ all_lanes;
+    let AxialGeometry {
+        k,
+        perp2,
+        safe,
+        slow,
+        ..
+    } = axial_geometry(c.axis, d, c.min_dist2, c.max_dist2);
     // In front of the light and within the falloff; whole chunks outside
     // skip the square root, the profile and the fade.
     let lit = V::and(safe, V::and(zero.lt(k), perp2.lt(c.falloff2)));
@@ -115,44 +112,9 @@ fn cylinder_robust<const BAND: u8, const POWER: u8, const FAST: bool>(
     cylinder_shade::<f64, BAND, POWER>(&lanes, u, k, f64::from(shift))
 }
 
-/// A cylinder light's chunk evaluator for one shape.
-struct CylinderChunk<'a, V, const BAND: u8, const POWER: u8, const FAST: bool> {
-    lanes: CylinderLanes<V>,
-    exact: &'a CylinderModel<f64>,
-}
-
-impl<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool> Chunk<V>
-    for CylinderChunk<'_, V, BAND, POWER, FAST>
-{
-    #[inline(always)]
-    fn origin(&self) -> [V; 3] {
-        self.lanes.location
-    }
-    #[inline(always)]
-    fn at_offsets(&self, d: [V; 3]) -> (V, u64) {
-        cylinder_at_offsets::<V, BAND, POWER>(&self.lanes, d)
-    }
-    #[inline(always)]
-    fn robust(&self, point: [f64; 3]) -> f64 {
-        cylinder_robust::<BAND, POWER, FAST>(self.exact, point)
-    }
-}
-
-impl<F: BatchReal> LightKernel for CylinderModel<F> {
-    type Real = F;
-    type Exact = CylinderModel<f64>;
-    #[inline(always)]
-    fn dispatch<W: WithProfile>(&self, job: W) -> W::Output {
-        dispatch(self.profile.band, self.profile.power, self.fast, job)
-    }
-    #[inline(always)]
-    fn chunk<'a, V: Lanes<Real = F>, const BAND: u8, const POWER: u8, const FAST: bool>(
-        &'a self,
-        exact: &'a CylinderModel<f64>,
-    ) -> impl Chunk<V> {
-        CylinderChunk::<V, BAND, POWER, FAST> {
-            lanes: CylinderLanes::new(self, FAST),
-            exact,
-        }
-    }
+light_kernel! {
+    CylinderModel, CylinderLanes;
+    at_offsets |lanes, d| cylinder_at_offsets::<V, BAND, POWER>(lanes, d);
+    robust |exact, point| cylinder_robust::<BAND, POWER, FAST>(exact, point);
+    dispatch |model, job| dispatch(model.profile.band, model.profile.power, model.fast, job);
 }

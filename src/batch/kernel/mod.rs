@@ -142,6 +142,47 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
     }
 }
 
+/// Where a chunk of offsets `d` lies relative to a light's unit axis `a`.
+#[derive(Clone, Copy)]
+pub(crate) struct AxialGeometry<V: Lanes> {
+    /// `d · a`: the distance along the axis.
+    pub(crate) k: V,
+    /// `|d|²`.
+    pub(crate) dist2: V,
+    /// `|d × a|²`: the squared distance from the axis line.
+    pub(crate) perp2: V,
+    /// The lanes whose `|d|²` is in the light's safe range.
+    pub(crate) safe: V::Mask,
+    /// The other lanes, as bits: the robust path redoes them.
+    pub(crate) slow: u64,
+}
+
+/// The chunk's [`AxialGeometry`]; `min_dist2..=max_dist2` is the range of
+/// squared distances the light's fast path takes.
+#[inline(always)]
+pub(crate) fn axial_geometry<V: Lanes>(
+    [ax, ay, az]: [V; 3],
+    [dx, dy, dz]: [V; 3],
+    min_dist2: V,
+    max_dist2: V,
+) -> AxialGeometry<V> {
+    let all_lanes = u64::MAX >> (64 - V::WIDTH);
+    let k = dz.mul_add(az, dy.mul_add(ay, dx * ax));
+    let dist2 = dz.mul_add(dz, dy.mul_add(dy, dx * dx));
+    let cx = dy * az - dz * ay;
+    let cy = dz * ax - dx * az;
+    let cz = dx * ay - dy * ax;
+    let perp2 = cz.mul_add(cz, cy.mul_add(cy, cx * cx));
+    let safe = V::and(min_dist2.le(dist2), dist2.le(max_dist2));
+    AxialGeometry {
+        k,
+        dist2,
+        perp2,
+        safe,
+        slow: V::bitmask(safe) ^ all_lanes,
+    }
+}
+
 // --- the batch engine --------------------------------------------------------
 
 /// One light's evaluation of a chunk of `V::WIDTH` points, with everything
@@ -172,6 +213,69 @@ pub(crate) trait LightKernel {
         exact: &'a Self::Exact,
     ) -> impl Chunk<V>;
 }
+
+/// Implements [`LightKernel`] for a light model `$Model<F>`, with a chunk
+/// evaluator that holds the model's constants broadcast to lanes
+/// (`$Lanes<V>`, built by `$Lanes::new(&model, FAST)` and holding the
+/// `location`) and the `f64` model for the robust path. The three
+/// expressions may use the shape's constants `V`, `BAND`, `POWER` and
+/// `FAST`: `at_offsets` evaluates a chunk of offsets `d` with `lanes`,
+/// `robust` one point with `exact`, and `dispatch` runs `job` for the
+/// `model`'s shape.
+macro_rules! light_kernel {
+    (
+        $Model:ident, $Lanes:ident;
+        at_offsets |$lanes:ident, $d:ident| $at_offsets:expr;
+        robust |$exact:ident, $point:ident| $robust:expr;
+        dispatch |$model:ident, $job:ident| $dispatch:expr;
+    ) => {
+        /// The chunk evaluator for one shape.
+        struct ShapedChunk<'a, V, const BAND: u8, const POWER: u8, const FAST: bool> {
+            lanes: $Lanes<V>,
+            exact: &'a $Model<f64>,
+        }
+
+        impl<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool>
+            $crate::batch::kernel::Chunk<V> for ShapedChunk<'_, V, BAND, POWER, FAST>
+        {
+            #[inline(always)]
+            fn origin(&self) -> [V; 3] {
+                self.lanes.location
+            }
+            #[inline(always)]
+            fn at_offsets(&self, $d: [V; 3]) -> (V, u64) {
+                let $lanes = &self.lanes;
+                $at_offsets
+            }
+            #[inline(always)]
+            fn robust(&self, $point: [f64; 3]) -> f64 {
+                let $exact = self.exact;
+                $robust
+            }
+        }
+
+        impl<F: $crate::batch::BatchReal> $crate::batch::kernel::LightKernel for $Model<F> {
+            type Real = F;
+            type Exact = $Model<f64>;
+            #[inline(always)]
+            fn dispatch<W: WithProfile>(&self, $job: W) -> W::Output {
+                let $model = self;
+                $dispatch
+            }
+            #[inline(always)]
+            fn chunk<'a, V: Lanes<Real = F>, const BAND: u8, const POWER: u8, const FAST: bool>(
+                &'a self,
+                exact: &'a $Model<f64>,
+            ) -> impl $crate::batch::kernel::Chunk<V> {
+                ShapedChunk::<V, BAND, POWER, FAST> {
+                    lanes: $Lanes::new(self, FAST),
+                    exact,
+                }
+            }
+        }
+    };
+}
+use light_kernel;
 
 /// The attenuation at one point, through the one-lane kernel, or the
 /// robust path where that flags the point.

@@ -2,9 +2,8 @@
 //! range), and with a fade the distance itself and the fade factor.
 
 use super::fade::FadeLanes;
-use super::{by_tier, scaled_offset, Chunk, LightKernel, WithProfile, BAND_NONE, POWER_NONE};
+use super::{by_tier, light_kernel, scaled_offset, WithProfile, BAND_NONE, POWER_NONE};
 use crate::batch::lanes::Lanes;
-use crate::batch::BatchReal;
 use crate::lights::point::PointModel;
 use crate::real::{KernelReal, Real};
 
@@ -57,43 +56,10 @@ fn point_robust<const FAST: bool>(exact: &PointModel<f64>, point: [f64; 3]) -> f
     }
 }
 
-/// A point light's chunk evaluator.
-struct PointChunk<'a, V, const FAST: bool> {
-    lanes: PointLanes<V>,
-    exact: &'a PointModel<f64>,
-}
-
-impl<V: Lanes, const FAST: bool> Chunk<V> for PointChunk<'_, V, FAST> {
-    #[inline(always)]
-    fn origin(&self) -> [V; 3] {
-        self.lanes.location
-    }
-    #[inline(always)]
-    fn at_offsets(&self, d: [V; 3]) -> (V, u64) {
-        point_at_offsets(&self.lanes, d, V::splat(V::Real::ZERO))
-    }
-    #[inline(always)]
-    fn robust(&self, point: [f64; 3]) -> f64 {
-        point_robust::<FAST>(self.exact, point)
-    }
-}
-
-impl<F: BatchReal> LightKernel for PointModel<F> {
-    type Real = F;
-    type Exact = PointModel<f64>;
-    /// No profile: only the tier is a compile-time choice.
-    #[inline(always)]
-    fn dispatch<W: WithProfile>(&self, job: W) -> W::Output {
-        by_tier::<W, BAND_NONE, POWER_NONE>(self.fast, job)
-    }
-    #[inline(always)]
-    fn chunk<'a, V: Lanes<Real = F>, const BAND: u8, const POWER: u8, const FAST: bool>(
-        &'a self,
-        exact: &'a PointModel<f64>,
-    ) -> impl Chunk<V> {
-        PointChunk::<V, FAST> {
-            lanes: PointLanes::new(self, FAST),
-            exact,
-        }
-    }
+light_kernel! {
+    PointModel, PointLanes;
+    at_offsets |lanes, d| point_at_offsets(lanes, d, V::splat(V::Real::ZERO));
+    robust |exact, point| point_robust::<FAST>(exact, point);
+    // No profile: only the tier is a compile-time choice.
+    dispatch |model, job| by_tier::<W, BAND_NONE, POWER_NONE>(model.fast, job);
 }

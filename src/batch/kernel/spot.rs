@@ -5,9 +5,11 @@
 //! cancellation anywhere), then the shared profile and the fade at `|d|`.
 
 use super::fade::FadeLanes;
-use super::{dispatch, scaled_offset, shade, Chunk, LightKernel, ProfileLanes, WithProfile};
+use super::{
+    axial_geometry, dispatch, light_kernel, scaled_offset, shade, AxialGeometry, ProfileLanes,
+    WithProfile,
+};
 use crate::batch::lanes::Lanes;
-use crate::batch::BatchReal;
 use crate::lights::spot::SpotModel;
 use crate::real::{KernelReal, Real};
 
@@ -45,22 +47,17 @@ impl<V: Lanes> SpotLanes<V> {
 #[inline(always)]
 fn spot_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
     s: &SpotLanes<V>,
-    [dx, dy, dz]: [V; 3],
+    d: [V; 3],
     shift: V,
 ) -> (V, u64) {
-    let [ax, ay, az] = s.axis;
     let zero = V::splat(V::Real::ZERO);
-    let all_lanes = u64::MAX >> (64 - V::WIDTH);
-
-    let k = dz.mul_add(az, dy.mul_add(ay, dx * ax));
-    let dist2 = dz.mul_add(dz, dy.mul_add(dy, dx * dx));
-    let cx = dy * az - dz * ay;
-    let cy = dz * ax - dx * az;
-    let cz = dx * ay - dy * ax;
-    let perp2 = cz.mul_add(cz, cy.mul_add(cy, cx * cx));
-
-    let safe = V::and(s.min_dist2.le(dist2), dist2.le(s.max_dist2));
-    let slow = V::bitmask(safe) ^ all_lanes;
+    let AxialGeometry {
+        k,
+        dist2,
+        perp2,
+        safe,
+        slow,
+    } = axial_geometry(s.axis, d, s.min_dist2, s.max_dist2);
     // In front of the light (the hard cut at 90°) and inside the widest
     // lit cone; whole chunks outside skip the square root, the division,
     // the profile and the fade.
@@ -93,44 +90,9 @@ fn spot_robust<const BAND: u8, const POWER: u8, const FAST: bool>(
     }
 }
 
-/// A spotlight's chunk evaluator for one shape.
-struct SpotChunk<'a, V, const BAND: u8, const POWER: u8, const FAST: bool> {
-    lanes: SpotLanes<V>,
-    exact: &'a SpotModel<f64>,
-}
-
-impl<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool> Chunk<V>
-    for SpotChunk<'_, V, BAND, POWER, FAST>
-{
-    #[inline(always)]
-    fn origin(&self) -> [V; 3] {
-        self.lanes.location
-    }
-    #[inline(always)]
-    fn at_offsets(&self, d: [V; 3]) -> (V, u64) {
-        spot_at_offsets::<V, BAND, POWER>(&self.lanes, d, V::splat(V::Real::ZERO))
-    }
-    #[inline(always)]
-    fn robust(&self, point: [f64; 3]) -> f64 {
-        spot_robust::<BAND, POWER, FAST>(self.exact, point)
-    }
-}
-
-impl<F: BatchReal> LightKernel for SpotModel<F> {
-    type Real = F;
-    type Exact = SpotModel<f64>;
-    #[inline(always)]
-    fn dispatch<W: WithProfile>(&self, job: W) -> W::Output {
-        dispatch(self.profile.band, self.profile.power, self.fast, job)
-    }
-    #[inline(always)]
-    fn chunk<'a, V: Lanes<Real = F>, const BAND: u8, const POWER: u8, const FAST: bool>(
-        &'a self,
-        exact: &'a SpotModel<f64>,
-    ) -> impl Chunk<V> {
-        SpotChunk::<V, BAND, POWER, FAST> {
-            lanes: SpotLanes::new(self, FAST),
-            exact,
-        }
-    }
+light_kernel! {
+    SpotModel, SpotLanes;
+    at_offsets |lanes, d| spot_at_offsets::<V, BAND, POWER>(lanes, d, V::splat(V::Real::ZERO));
+    robust |exact, point| spot_robust::<BAND, POWER, FAST>(exact, point);
+    dispatch |model, job| dispatch(model.profile.band, model.profile.power, model.fast, job);
 }
