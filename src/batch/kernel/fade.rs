@@ -10,6 +10,13 @@ use crate::curves::pow::{exp2_split, log2_parts, PowTables};
 use crate::lights::fade::{FadeKind, FadeModel};
 use crate::real::{KernelReal, Real};
 
+/// The smallest normal number of the float type with this exponent bias,
+/// `2^(1 − bias)`, as an `f64` built from its bits: no libm call on this
+/// path, which runs for every scalar evaluation.
+const fn smallest_normal(exponent_bias: i32) -> f64 {
+    f64::from_bits(((1023 + 1 - exponent_bias) as u64) << 52)
+}
+
 /// A fade's constants, broadcast to every lane once per call.
 #[derive(Clone, Copy)]
 pub(crate) struct FadeLanes<V> {
@@ -31,7 +38,7 @@ pub(crate) struct FadeLanes<V> {
 impl<V: Lanes> FadeLanes<V> {
     #[inline(always)]
     pub(crate) fn new(m: &FadeModel<V::Real>, fast: bool) -> Self {
-        let min_normal = libm::exp2(f64::from(1 - V::Real::EXPONENT_BIAS));
+        let min_normal = smallest_normal(V::Real::EXPONENT_BIAS);
         FadeLanes {
             kind: m.kind,
             d0_significand: V::splat(m.d0_significand),
@@ -70,5 +77,16 @@ impl<V: Lanes> FadeLanes<V> {
         let e = e + extra;
         let lo = self.power_lo.mul_add(e, self.power * log2_m);
         exp2_split(self.power_hi * e, lo, &self.tables)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::smallest_normal;
+
+    #[test]
+    fn smallest_normal_matches_the_float_types() {
+        assert_eq!(smallest_normal(127), f64::from(f32::MIN_POSITIVE));
+        assert_eq!(smallest_normal(1023), f64::MIN_POSITIVE);
     }
 }

@@ -433,7 +433,9 @@ fn run_points<V: Lanes, C: Chunk<V>>(
         ];
         let (a, slow) = chunk.at_offsets(d);
         a.store(&mut out[i..]);
-        redo_slow_lanes(chunk, slow, i, xs, ys, zs, out);
+        if slow != 0 {
+            redo_slow_lanes(chunk, slow, i, xs, ys, zs, out);
+        }
         i += w;
     }
     if full < n {
@@ -451,14 +453,23 @@ fn run_points<V: Lanes, C: Chunk<V>>(
         let mut bo = [V::Real::ZERO; MAX_WIDTH];
         a.store(&mut bo);
         out[full..].copy_from_slice(&bo[..rest]);
-        let tail_lanes = u64::MAX >> (64 - rest);
-        redo_slow_lanes(chunk, slow & tail_lanes, full, xs, ys, zs, out);
+        let slow = slow & (u64::MAX >> (64 - rest));
+        if slow != 0 {
+            redo_slow_lanes(chunk, slow, full, xs, ys, zs, out);
+        }
     }
 }
 
 /// Recomputes the lanes flagged in `slow` (bit `j` is point `start + j`)
 /// on the robust path.
-#[inline(always)]
+///
+/// Kept out of the loop's code: inlined, the `f64` robust path's register
+/// needs made the loop spill the light's constants to the stack, about 8
+/// instructions per AVX2 chunk (measured with valgrind on the spotlight's
+/// batch). Only `f64` scalar code runs here, so it needs no target
+/// features.
+#[cold]
+#[inline(never)]
 fn redo_slow_lanes<V: Lanes, C: Chunk<V>>(
     chunk: &C,
     mut slow: u64,
