@@ -1,6 +1,6 @@
-//! POV-Ray's spotlight, exactly as POV-Ray renders it: attenuation in `f32`
-//! and `f64`, one point at a time or thousands at once on SSE2, AVX2,
-//! AVX-512 or NEON, picked at run time.
+//! POV-Ray's spotlight, cylinder and point lights, exactly as POV-Ray renders
+//! them: attenuation in `f32` and `f64`, one point at a time or thousands at
+//! once on SSE2, AVX2, AVX-512 or NEON, picked at run time.
 //!
 //! ```
 //! use spotlight::{glam::Vec3, SpotLight};
@@ -60,8 +60,21 @@
 //! and makes NaN of some non-finite inputs. Here such parameters are errors:
 //! [`Error`] names the parameter and the value. Evaluation itself never
 //! panics and never returns NaN: for any finite point the result is in
-//! `[0, 1]`, and it is exactly 0 at the light's own location and for
-//! non-finite points.
+//! `[0, 1]` (more with a distance fade, see below), and it is exactly 0 at
+//! the light's own location and for non-finite points.
+//!
+//! # Cylinder lights, point lights and fade
+//!
+//! [`CylinderLight`] measures radius and falloff as distances from the axis
+//! line, in scene units: `(1 − ρ/falloff)^tightness` times the same smooth
+//! band, 0 behind the light's plane and from the falloff on; its light is
+//! parallel ([`Attenuation::light_direction`] is the reversed axis).
+//! [`PointLight`] is 1 everywhere. Every light's builder takes POV-Ray's
+//! `fade_distance` and `fade_power` (for example
+//! [`SpotLightBuilder::fade`]), with [`FadeRule`] choosing between POV-Ray
+//! 3.8 (the default) and 3.7 for a fade distance of 0; the light types'
+//! documentation gives each one's output range. The [`Attenuation`] trait
+//! lets a renderer keep a mixed list of lights.
 //!
 //! # Accuracy
 //!

@@ -160,6 +160,15 @@ spot_light! {
     /// Build it once, evaluate it many times: everything that depends only
     /// on the light is computed by [`SpotLight::new`] or the builder.
     ///
+    /// # Output range
+    ///
+    /// Exactly 0 at and beyond 90° from the axis, at the location and for
+    /// non-finite points. Elsewhere: in `[0, 1]` without fade; in `[0, 2]`
+    /// with the classic fade `2 / (1 + (D/D0)^n)`, `D` the distance to the
+    /// location; in `[0, 2^64]` with the inverse power `D^(−n)`
+    /// ([`FadeRule::PovRay38`] with fade distance 0), clamped at `2^64` so
+    /// that it stays finite next to the light.
+    ///
     /// ```
     /// use spotlight::{glam::Vec3, SpotLight};
     /// // The POV-Ray documentation's example: radius 10, falloff 20.
