@@ -18,6 +18,8 @@
 //! float of the points also serves as a cosine, and the first three as a
 //! smoothstep's edges and argument.
 #![no_main]
+// Negated comparisons route NaN on purpose, as in the crate's smoothstep.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 #[path = "../../tests/common/mod.rs"]
 mod common;
