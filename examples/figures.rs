@@ -15,6 +15,14 @@
 //! - `fig5_radius0_falloff90.svg`: the documentation's advice "use radius 0
 //!   falloff 90" for a tightness-only spot, as POV-Ray actually renders it
 //!   (the smooth band still multiplies `cos^t`).
+//! - `fig6_cylinder_profiles.svg`: cylinder lights' intensity against the
+//!   distance from the axis, for a few radii and tightness values (falloff
+//!   1), evaluated with [`DCylinderLight::intensity`].
+//! - `fig7_fade.svg`: the distance fade factor against the distance from
+//!   a [`DPointLight`]: the classic `2 / (1 + (D/D0)^n)` with `D0 = 1` (the
+//!   same under POV-Ray 3.7 and 3.8), and `fade_distance 0` under each
+//!   rule (3.8: `D^(−n)`; 3.7: no fade). Sampled from `D > 0`: at the light
+//!   itself the crate returns 0.
 //! - `oblique_spot.png`: a spotlight (radius 20°, falloff 30°, tightness 0)
 //!   6 units over the plane `z = 0`, its axis tilted 35° from the vertical,
 //!   so the lit area is an ellipse with a soft rim. Each pixel is the
@@ -32,7 +40,7 @@ use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
 use spotlight::glam::{DVec3, Vec3};
-use spotlight::{DSpotLight, SpotLight};
+use spotlight::{DCylinderLight, DPointLight, DSpotLight, FadeRule, SpotLight};
 
 /// The output folder when none is given on the command line.
 const DEFAULT_OUT_DIR: &str = "figures";
@@ -135,44 +143,87 @@ fn figures() -> Result<Vec<Figure>, spotlight::Error> {
     ])
 }
 
-/// Draws one figure as an SVG at `path`.
+/// A family of curves on one plot: the spot figures, and the cylinder and
+/// fade figures, whose horizontal axis is a distance.
+struct Curves<'a> {
+    title: &'a str,
+    x_desc: &'a str,
+    /// The horizontal axis runs from 0 to `x_max`, with `x_labels` labels
+    /// showing `x_decimals` decimals.
+    x_max: f64,
+    x_labels: usize,
+    x_decimals: usize,
+    /// The vertical axis runs from 0 to `y_max`.
+    y_max: f64,
+    /// The legend box's top left corner, in plot coordinates.
+    legend: (f64, f64),
+    series: Vec<(String, Vec<(f64, f64)>)>,
+}
+
+/// Draws one spot figure as an SVG at `path`.
 fn plot(figure: &Figure, path: &Path) -> Result<(), Box<dyn Error>> {
+    let samples = 90 * SAMPLES_PER_DEGREE;
+    let series = figure
+        .series
+        .iter()
+        .map(|(label, light)| {
+            let curve = (0..=samples)
+                .map(|i| {
+                    let degrees = f64::from(i) / f64::from(SAMPLES_PER_DEGREE);
+                    (degrees, light.intensity(point_at_angle(degrees)))
+                })
+                .collect();
+            (label.clone(), curve)
+        })
+        .collect();
+    plot_curves(
+        &Curves {
+            title: figure.title,
+            x_desc: "angle from the axis (degrees)",
+            x_max: 90.0,
+            x_labels: 10,
+            x_decimals: 0,
+            y_max: Y_MAX,
+            legend: figure.legend,
+            series,
+        },
+        path,
+    )
+}
+
+/// Draws `curves` as an SVG at `path`.
+fn plot_curves(curves: &Curves, path: &Path) -> Result<(), Box<dyn Error>> {
     let root = SVGBackend::new(path, PLOT_SIZE).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(figure.title, ("sans-serif", 26))
+        .caption(curves.title, ("sans-serif", 26))
         .margin(16)
         .x_label_area_size(56)
         .y_label_area_size(72)
-        .build_cartesian_2d(0.0..90.0, 0.0..Y_MAX)?;
+        .build_cartesian_2d(0.0..curves.x_max, 0.0..curves.y_max)?;
     chart
         .configure_mesh()
-        .x_desc("angle from the axis (degrees)")
+        .x_desc(curves.x_desc)
         .y_desc("intensity multiplier")
         .axis_desc_style(("sans-serif", 20))
         .label_style(("sans-serif", 16))
-        .x_labels(10)
+        .x_labels(curves.x_labels)
         .y_labels(11)
-        .x_label_formatter(&|degrees| format!("{degrees:.0}"))
+        .x_label_formatter(&|x| format!("{x:.*}", curves.x_decimals))
         .y_label_formatter(&|a| format!("{a:.1}"))
         .light_line_style(TRANSPARENT)
         .draw()?;
 
-    let samples = 90 * SAMPLES_PER_DEGREE;
-    for ((label, light), &colour) in figure.series.iter().zip(SERIES_COLOURS.iter().cycle()) {
+    for ((label, curve), &colour) in curves.series.iter().zip(SERIES_COLOURS.iter().cycle()) {
         let style = colour.stroke_width(2);
-        let curve = (0..=samples).map(|i| {
-            let degrees = f64::from(i) / f64::from(SAMPLES_PER_DEGREE);
-            (degrees, light.intensity(point_at_angle(degrees)))
-        });
         chart
-            .draw_series(LineSeries::new(curve, style))?
+            .draw_series(LineSeries::new(curve.iter().copied(), style))?
             .label(label.as_str())
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], style));
     }
     // The legend's position is in pixels from the plotting area's corner.
     let area = chart.plotting_area();
-    let (corner, base) = (area.map_coordinate(&figure.legend), area.get_base_pixel());
+    let (corner, base) = (area.map_coordinate(&curves.legend), area.get_base_pixel());
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::Coordinate(
@@ -185,6 +236,116 @@ fn plot(figure: &Figure, path: &Path) -> Result<(), Box<dyn Error>> {
         .draw()?;
     root.present()?;
     Ok(())
+}
+
+/// Samples along the distance axes of the cylinder and fade figures.
+const DISTANCE_SAMPLES: u32 = 720;
+
+/// `f` at `DISTANCE_SAMPLES` points spread over `(0, x_max]`, keeping the
+/// ones at most `y_max` (the inverse-power fade runs off the top).
+fn sample(x_max: f64, y_max: f64, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    (1..=DISTANCE_SAMPLES)
+        .map(|i| {
+            let x = x_max * f64::from(i) / f64::from(DISTANCE_SAMPLES);
+            (x, f(x))
+        })
+        .filter(|&(_, y)| y <= y_max)
+        .collect()
+}
+
+/// Cylinder lights along +z from the origin, falloff 1, evaluated at
+/// distance `ρ` from the axis, 1 unit in front of the light.
+fn cylinder_profiles() -> Result<Curves<'static>, spotlight::Error> {
+    // Everything is 0 from the falloff on: the room beyond holds the legend.
+    const X_MAX: f64 = 1.6;
+    let shapes = [
+        (0.75, 0.0, "R 0.75, t 0 (the defaults)"),
+        (0.25, 0.0, "R 0.25, t 0"),
+        (0.5, 2.0, "R 0.5, t 2"),
+        (0.0, 1.0, "R 0 (no band), t 1"),
+        (1.0, 0.5, "R 1 = F (hard edge), t 0.5"),
+    ];
+    let series = shapes
+        .iter()
+        .map(|&(radius, tightness, label)| {
+            let light = DCylinderLight::new(DVec3::ZERO, DVec3::Z, radius, 1.0, tightness)?;
+            let curve = sample(X_MAX, Y_MAX, |rho| {
+                light.intensity(DVec3::new(rho, 0.0, 1.0))
+            });
+            Ok((label.to_string(), curve))
+        })
+        .collect::<Result<_, spotlight::Error>>()?;
+    Ok(Curves {
+        title: "Cylinder lights, falloff F = 1: radius R, tightness t",
+        x_desc: "distance from the axis (scene units)",
+        x_max: X_MAX,
+        x_labels: 9,
+        x_decimals: 1,
+        y_max: Y_MAX,
+        legend: (1.04, 0.8),
+        series,
+    })
+}
+
+/// The fade factor of point lights at the origin, at distance `D`.
+fn fade_curves() -> Result<Curves<'static>, spotlight::Error> {
+    const X_MAX: f64 = 4.0;
+    const FADE_Y_MAX: f64 = 2.1;
+    let fades = [
+        (
+            1.0,
+            1.0,
+            FadeRule::PovRay38,
+            "fade_distance 1, power 1 (3.7 and 3.8)",
+        ),
+        (
+            1.0,
+            2.0,
+            FadeRule::PovRay38,
+            "fade_distance 1, power 2 (3.7 and 3.8)",
+        ),
+        (
+            1.0,
+            4.0,
+            FadeRule::PovRay38,
+            "fade_distance 1, power 4 (3.7 and 3.8)",
+        ),
+        (
+            0.0,
+            2.0,
+            FadeRule::PovRay38,
+            "fade_distance 0, power 2, 3.8: D^(−2)",
+        ),
+        (
+            0.0,
+            2.0,
+            FadeRule::PovRay37,
+            "fade_distance 0, power 2, 3.7: no fade",
+        ),
+    ];
+    let series = fades
+        .iter()
+        .map(|&(distance, power, rule, label)| {
+            let light = DPointLight::builder(DVec3::ZERO)
+                .fade(distance, power)
+                .fade_rule(rule)
+                .build()?;
+            let curve = sample(X_MAX, FADE_Y_MAX, |d| {
+                light.intensity(DVec3::new(d, 0.0, 0.0))
+            });
+            Ok((label.to_string(), curve))
+        })
+        .collect::<Result<_, spotlight::Error>>()?;
+    Ok(Curves {
+        title: "Distance fade: 2 at the light, 1 at fade_distance",
+        x_desc: "distance from the light (scene units)",
+        x_max: X_MAX,
+        x_labels: 9,
+        x_decimals: 1,
+        y_max: FADE_Y_MAX,
+        legend: (1.75, 2.0),
+        series,
+    })
 }
 
 /// The rendered picture's size in pixels.
@@ -271,6 +432,14 @@ fn main() -> Result<(), Box<dyn Error>> {
     for figure in figures()? {
         let path = out_dir.join(figure.file);
         plot(&figure, &path)?;
+        println!("{}", path.display());
+    }
+    for (file, curves) in [
+        ("fig6_cylinder_profiles.svg", cylinder_profiles()?),
+        ("fig7_fade.svg", fade_curves()?),
+    ] {
+        let path = out_dir.join(file);
+        plot_curves(&curves, &path)?;
         println!("{}", path.display());
     }
     let path = out_dir.join("oblique_spot.png");
