@@ -1585,8 +1585,6 @@ fn check_smoothstep(
     got: f64,
     tolerance: f64,
 ) -> Result<(), TestCaseError> {
-    // The crate bug of `smoothstep_with_edge0_minus_infinity_is_not_nan`.
-    prop_assume!(!(e0 == f64::NEG_INFINITY && x < e1));
     prop_assert!(
         (0.0..=1.0).contains(&got),
         "smoothstep({e0}, {e1}, {x}) = {got}"
@@ -1608,12 +1606,11 @@ fn check_smoothstep(
     Ok(())
 }
 
-/// Crate bug found by the smoothstep proptest: with `edge0 = -inf` and
-/// `x < edge1`, the halving meant for overflowing edges computes
-/// `inf / inf` and returns NaN, though the docs promise "never NaN". (The
+/// Regression (found by the smoothstep proptest): with `edge0 = -inf` and
+/// `x < edge1`, the halving meant for overflowing edges computed
+/// `inf / inf` and returned NaN, though the docs promise "never NaN". (The
 /// limit of p as `edge0 → -inf` is 1, and with `edge1 = +inf` too, ½.)
 #[test]
-#[ignore = "crate bug: smoothstep(-inf, e1, x) with x < e1 is NaN (inf/inf in the overflow branch)"]
 fn smoothstep_with_edge0_minus_infinity_is_not_nan() {
     let ninf = f64::NEG_INFINITY;
     for (e0, e1, x) in [

@@ -201,10 +201,6 @@ fn allowed_errors(v: &[f64]) -> Vec<Error> {
 }
 
 fn check_smoothstep(w: Width, e0: f64, e1: f64, x: f64) {
-    // Known crate bug (`smoothstep_with_edge0_minus_infinity_is_not_nan`).
-    if e0 == f64::NEG_INFINITY && x < e1 {
-        return;
-    }
     let s = match w {
         Width::F32 => f64::from(smoothstep(e0 as f32, e1 as f32, x as f32)),
         Width::F64 => smoothstep(e0, e1, x),

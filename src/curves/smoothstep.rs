@@ -41,7 +41,19 @@ pub fn smoothstep<T: Real>(edge0: T, edge1: T, x: T) -> T {
         num = x / two - edge0 / two;
         den = edge1 / two - edge0 / two;
     }
-    let p = clamp_unit(num / den);
+    let p = if den.to_f64() <= f64::MAX {
+        clamp_unit(num / den)
+    } else {
+        // An infinite edge: the limit of p as that edge goes to infinity
+        // (x is finite here, or it would have been caught above).
+        let from_minus_infinity = edge0.to_f64() == f64::NEG_INFINITY;
+        let to_plus_infinity = edge1.to_f64() == f64::INFINITY;
+        match (from_minus_infinity, to_plus_infinity) {
+            (true, true) => T::ONE / two,
+            (true, false) => T::ONE,
+            _ => T::ZERO,
+        }
+    };
     p * p * (T::from_f64(3.0) - two * p)
 }
 
@@ -89,6 +101,13 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn smoothstep_with_an_infinite_edge_takes_the_limit() {
+        assert_eq!(smoothstep(f64::NEG_INFINITY, 0.0, -27.28), 1.0);
+        assert_eq!(smoothstep(f32::NEG_INFINITY, f32::INFINITY, 0.0), 0.5);
+        assert_eq!(smoothstep(0.0, f64::INFINITY, 1e300), 0.0);
     }
 
     #[test]
