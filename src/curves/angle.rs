@@ -19,17 +19,16 @@ pub(crate) fn cos_and_versine_deg(degrees: f64) -> (f64, f64) {
     if r > 180.0 {
         r = 360.0 - r;
     }
-    // r in [0, 180]. Below 90° the versine is computed from the half angle
-    // (no cancellation); from 90° on, cos <= 0 and 1 − cos has none either.
-    if r <= 90.0 {
-        let half = (r * 0.5).to_radians_exact();
-        let s = libm::sin(half);
-        let cos = if r <= 45.0 {
-            libm::cos(r.to_radians_exact())
-        } else {
-            libm::sin((90.0 - r).to_radians_exact())
-        };
-        (cos, 2.0 * s * s)
+    // r in [0, 180]. Up to 45° the versine is computed from the half angle
+    // (no cancellation); beyond, 1 − cos has none either.
+    if r <= 45.0 {
+        let s = libm::sin((r * 0.5).to_radians_exact());
+        (libm::cos(r.to_radians_exact()), 2.0 * s * s)
+    } else if r <= 90.0 {
+        // cos <= cos 45°, so 1 − cos has no cancellation; and 90° gives
+        // exactly 0 and 1.
+        let cos = libm::sin((90.0 - r).to_radians_exact());
+        (cos, 1.0 - cos)
     } else {
         let cos = -libm::cos((180.0 - r).to_radians_exact());
         (cos, 1.0 - cos)
