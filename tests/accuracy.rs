@@ -648,10 +648,6 @@ fn f32_lights_meet_both_tiers_on_random_lights_and_points() {
 /// Issue 3: "the scalar and batch paths of the precise tier agree within
 /// 2^-20", on the sweep's lights and points.
 #[test]
-#[ignore = "crate bug: the scalar path rounds d·a, |d|² and |d × a|² unfused, the AVX2 and \
-            AVX-512 kernels fused (FMA), so points within an ulp of a hard edge or the 90° cut \
-            come out 0 on one path and 1 on the other, and steep bands differ by up to 5e-4; \
-            Portable and SSE2 agree exactly; reported to the lead"]
 fn precise_scalar_and_batch_agree_within_2_pow_minus_20() {
     let mut report = Report::default();
     let mut points_total = 0;

@@ -167,12 +167,16 @@ pub(crate) fn axial_geometry<V: Lanes>(
     max_dist2: V,
 ) -> AxialGeometry<V> {
     let all_lanes = u64::MAX >> (64 - V::WIDTH);
-    let k = dz.mul_add(az, dy.mul_add(ay, dx * ax));
-    let dist2 = dz.mul_add(dz, dy.mul_add(dy, dx * dx));
+    // Deliberately unfused, on every kernel: the scalar path runs on
+    // baseline x86-64, which has no FMA, and a light's scalar and batch
+    // results must round alike. A one-ulp difference here would put a
+    // point right at a hard edge on different sides of it.
+    let k = dx * ax + dy * ay + dz * az;
+    let dist2 = dx * dx + dy * dy + dz * dz;
     let cx = dy * az - dz * ay;
     let cy = dz * ax - dx * az;
     let cz = dx * ay - dy * ax;
-    let perp2 = cz.mul_add(cz, cy.mul_add(cy, cx * cx));
+    let perp2 = cx * cx + cy * cy + cz * cz;
     let safe = V::and(min_dist2.le(dist2), dist2.le(max_dist2));
     AxialGeometry {
         k,

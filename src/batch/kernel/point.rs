@@ -34,7 +34,7 @@ impl<V: Lanes> PointLanes<V> {
 #[inline(always)]
 fn point_at_offsets<V: Lanes>(p: &PointLanes<V>, [dx, dy, dz]: [V; 3], shift: V) -> (V, u64) {
     let all_lanes = u64::MAX >> (64 - V::WIDTH);
-    let dist2 = dz.mul_add(dz, dy.mul_add(dy, dx * dx));
+    let dist2 = dx * dx + dy * dy + dz * dz; // unfused, as in `axial_geometry`
     let safe = V::and(p.min_dist2.le(dist2), dist2.le(p.max_dist2));
     let a = p.fade.apply(V::splat(V::Real::ONE), || dist2.sqrt(), shift);
     (
