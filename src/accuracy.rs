@@ -1,4 +1,5 @@
 //! The two accuracy tiers.
+#![forbid(unsafe_code)]
 
 /// How close to the exact POV-Ray value a light's evaluation must be,
 /// chosen when the light is built. Both the scalar `intensity` and the batch

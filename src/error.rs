@@ -1,5 +1,6 @@
 //! The one error type: every way a light's parameters or a call's slices
 //! can be wrong.
+#![forbid(unsafe_code)]
 
 use core::fmt;
 

@@ -3,6 +3,7 @@
 //! `Real` is sealed: it exists so that the f32 and f64 twins of every light
 //! share one source of truth. It carries the few constants that differ
 //! between the two widths (bit layouts, polynomial tables, safe ranges).
+#![forbid(unsafe_code)]
 
 use crate::curves::coefficients as coef;
 

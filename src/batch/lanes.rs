@@ -5,6 +5,7 @@
 //! `f32` and `f64` implement it as one-lane vectors for the portable path
 //! and for the scalar `intensity`. The kernels in `kernel.rs` and the
 //! curves in `curves/` are written once, against this trait.
+#![forbid(unsafe_code)]
 
 use core::ops::{Add, Div, Mul, Sub};
 

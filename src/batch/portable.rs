@@ -3,6 +3,7 @@
 //! This is what runs on CPUs without a dedicated kernel, what
 //! [`Kernel::Portable`](crate::Kernel::Portable) forces, and what the scalar
 //! `intensity` uses. No `unsafe`, no `core::arch`.
+#![forbid(unsafe_code)]
 
 use super::lanes::Lanes;
 

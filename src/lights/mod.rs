@@ -1,5 +1,6 @@
 //! The light models: what a light *is*, and what it computes once when it
 //! is built.
+#![forbid(unsafe_code)]
 
 pub(crate) mod attenuation;
 pub(crate) mod cylinder;

@@ -14,6 +14,7 @@
 //! its fast path redone one by one on that light's robust path. A light
 //! plugs into it by implementing [`Chunk`] (one chunk of points) and
 //! [`LightKernel`] (which shape its chunks are monomorphised for).
+#![forbid(unsafe_code)]
 
 mod cos;
 mod cylinder;
