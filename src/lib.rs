@@ -138,3 +138,8 @@ pub use lights::spot::{
     DEFAULT_TIGHTNESS,
 };
 pub use real::Real;
+
+/// The README's code blocks, run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
