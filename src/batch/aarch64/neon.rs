@@ -2,7 +2,7 @@
 //!
 //! `exponent`, `mantissa` and `pow2i` work on the bits, as on SSE2, and
 //! NEON has the 64-bit integer conversions that SSE2 lacks. There is no
-//! move-mask instruction: `bitmask` weighs each lane's top bit and adds.
+//! move-mask instruction: `bitmask` weighs each lane and adds.
 
 use core::arch::aarch64::*;
 
@@ -20,9 +20,10 @@ simd_lanes! {
     and |a, b| vandq_u32(a, b);
     select |m, a, b| vbslq_f32(m, a, b);
     bitmask |m| {
+        // Comparison lanes are all ones or all zeros: keep each lane's
+        // weight where set, and add.
         const WEIGHTS: [u32; 4] = [1, 2, 4, 8];
-        let top = vshrq_n_u32::<31>(m);
-        u64::from(vaddvq_u32(vandq_u32(top, vld1q_u32(WEIGHTS.as_ptr()))))
+        u64::from(vaddvq_u32(vandq_u32(m, vld1q_u32(WEIGHTS.as_ptr()))))
     };
     exponent |x| {
         let field = vreinterpretq_s32_u32(vshrq_n_u32::<23>(vreinterpretq_u32_f32(x)));
@@ -56,8 +57,7 @@ simd_lanes! {
     select |m, a, b| vbslq_f64(m, a, b);
     bitmask |m| {
         const WEIGHTS: [u64; 2] = [1, 2];
-        let top = vshrq_n_u64::<63>(m);
-        vaddvq_u64(vandq_u64(top, vld1q_u64(WEIGHTS.as_ptr())))
+        vaddvq_u64(vandq_u64(m, vld1q_u64(WEIGHTS.as_ptr())))
     };
     exponent |x| {
         let field = vreinterpretq_s64_u64(vshrq_n_u64::<52>(vreinterpretq_u64_f64(x)));
