@@ -27,7 +27,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
 use spotlight::glam::{DVec3, Vec3};
-use spotlight::{Accuracy, DSpotLight, Kernel, SpotLight};
+use spotlight::{Accuracy, Attenuation, DSpotLight, Kernel, Real, SpotLight};
 
 /// The f64 light's Fast tier is held to the f32 Precise bound.
 const F64_FAST: Tier = F32_PRECISE;
@@ -475,10 +475,6 @@ fn soa32(points: &[[f64; 3]]) -> [Vec<f32>; 3] {
     [0, 1, 2].map(|i| points.iter().map(|p| p[i] as f32).collect())
 }
 
-fn soa64(points: &[[f64; 3]]) -> [Vec<f64>; 3] {
-    [0, 1, 2].map(|i| points.iter().map(|p| p[i]).collect())
-}
-
 /// The exact value and angle at each point.
 fn exact_values(reference: &RefSpot, points: &[[f64; 3]]) -> Vec<(f64, f64)> {
     points
@@ -487,13 +483,28 @@ fn exact_values(reference: &RefSpot, points: &[[f64; 3]]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Checks one `f32` light on `points` (exact in `f32`) against the
-/// reference: both tiers, the scalar path and every kernel's batch.
-fn check_light32(spec: &Spec, points: &[[f64; 3]], report: &mut Report, prefix: &str) {
+/// Checks one light on `points` (exact in the light's float type) against
+/// the reference: both tiers, the scalar path and every kernel's batch.
+/// `light` builds the light for a tier and an optional kernel, `tier` gives
+/// the tier's bound for the float type, `point` converts a point.
+fn check_light<L: Attenuation>(
+    spec: &Spec,
+    points: &[[f64; 3]],
+    report: &mut Report,
+    prefix: &str,
+    light: impl Fn(Accuracy, Option<Kernel>) -> L,
+    tier: fn(Accuracy) -> Tier,
+    point: fn([f64; 3]) -> L::Point,
+) {
     let reference = spec.reference();
     let exact = &exact_values(&reference, points);
-    let [xs, ys, zs] = soa32(points);
-    let mut out = vec![0.0f32; points.len()];
+    let [xs, ys, zs] = [0, 1, 2].map(|c| {
+        points
+            .iter()
+            .map(|p| L::Real::from_f64(p[c]))
+            .collect::<Vec<_>>()
+    });
+    let mut out = vec![L::Real::ZERO; points.len()];
     let context = |i: usize| {
         move || {
             format!(
@@ -503,7 +514,7 @@ fn check_light32(spec: &Spec, points: &[[f64; 3]], report: &mut Report, prefix: 
         }
     };
     for accuracy in TIERS {
-        let tier = tier32(accuracy);
+        let tier = tier(accuracy);
         let tolerances: Vec<(f64, bool)> = exact
             .iter()
             .map(|&(_, theta)| {
@@ -513,26 +524,32 @@ fn check_light32(spec: &Spec, points: &[[f64; 3]], report: &mut Report, prefix: 
                 )
             })
             .collect();
-        let scalar_light = spec.light32(accuracy, None);
+        let scalar_light = light(accuracy, None);
         let label = format!("{prefix}{} scalar", tier_name(accuracy));
         for (i, &p) in points.iter().enumerate() {
-            let a = scalar_light.intensity(vec3(p));
+            let a = scalar_light.intensity(point(p));
             let (tol, jump) = tolerances[i];
-            report.record(&label, f64::from(a), exact[i].0, tol, jump, context(i));
+            report.record(&label, a.to_f64(), exact[i].0, tol, jump, context(i));
         }
         for kernel in Kernel::supported() {
-            let light = spec.light32(accuracy, Some(kernel));
-            out.fill(f32::NAN);
-            light
+            let batch_light = light(accuracy, Some(kernel));
+            out.fill(L::Real::from_f64(f64::NAN));
+            batch_light
                 .intensity_batch(&xs, &ys, &zs, &mut out)
                 .expect("equal lengths");
             let label = format!("{prefix}{} batch {kernel:?}", tier_name(accuracy));
             for i in 0..points.len() {
                 let (tol, jump) = tolerances[i];
-                report.record(&label, f64::from(out[i]), exact[i].0, tol, jump, context(i));
+                report.record(&label, out[i].to_f64(), exact[i].0, tol, jump, context(i));
             }
         }
     }
+}
+
+/// [`check_light`] for the `f32` light with `f32` points.
+fn check_light32(spec: &Spec, points: &[[f64; 3]], report: &mut Report, prefix: &str) {
+    let light = |accuracy, kernel| spec.light32(accuracy, kernel);
+    check_light(spec, points, report, prefix, light, tier32, vec3);
 }
 
 /// The precise tier's scalar `intensity` against `intensity_batch` on
@@ -569,51 +586,10 @@ fn check_agreement32(spec: &Spec, points: &[[f64; 3]], report: &mut Report, pref
     }
 }
 
-/// As [`check_light32`], for the `f64` light with `f64` points.
+/// [`check_light`] for the `f64` light with `f64` points.
 fn check_light64(spec: &Spec, points: &[[f64; 3]], report: &mut Report, prefix: &str) {
-    let reference = spec.reference();
-    let exact = &exact_values(&reference, points);
-    let [xs, ys, zs] = soa64(points);
-    let mut out = vec![0.0f64; points.len()];
-    let context = |i: usize| {
-        move || {
-            format!(
-                "{spec:?}, point {:?}, angle {:e} rad",
-                points[i], exact[i].1
-            )
-        }
-    };
-    for accuracy in TIERS {
-        let tier = tier64(accuracy);
-        let tolerances: Vec<(f64, bool)> = exact
-            .iter()
-            .map(|&(_, theta)| {
-                (
-                    tier.tolerance(&reference, theta),
-                    at_jump(spec, &tier, theta),
-                )
-            })
-            .collect();
-        let scalar_light = spec.light64(accuracy, None);
-        let label = format!("{prefix}{} scalar", tier_name(accuracy));
-        for (i, &p) in points.iter().enumerate() {
-            let a = scalar_light.intensity(dvec3(p));
-            let (tol, jump) = tolerances[i];
-            report.record(&label, a, exact[i].0, tol, jump, context(i));
-        }
-        for kernel in Kernel::supported() {
-            let light = spec.light64(accuracy, Some(kernel));
-            out.fill(f64::NAN);
-            light
-                .intensity_batch(&xs, &ys, &zs, &mut out)
-                .expect("equal lengths");
-            let label = format!("{prefix}{} batch {kernel:?}", tier_name(accuracy));
-            for i in 0..points.len() {
-                let (tol, jump) = tolerances[i];
-                report.record(&label, out[i], exact[i].0, tol, jump, context(i));
-            }
-        }
-    }
+    let light = |accuracy, kernel| spec.light64(accuracy, kernel);
+    check_light(spec, points, report, prefix, light, tier64, dvec3);
 }
 
 // ---------------------------------------------------------------------------
