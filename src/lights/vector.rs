@@ -1,5 +1,6 @@
 //! The little `f64` vector work done when a light is built.
 
+use crate::batch::kernel::scaled_offset;
 use crate::error::{finite, Error};
 
 /// The components of a vector parameter, each checked to be finite;
@@ -12,20 +13,12 @@ pub(crate) fn finite3(names: [&'static str; 3], v: [f64; 3]) -> Result<[f64; 3],
     ])
 }
 
-/// The unit vector from `from` towards `to`, for any finite inputs:
-/// differences that overflow are taken at half scale, and the difference is
-/// rescaled before it is squared, so neither huge nor tiny separations
-/// lose the direction. `None` if the points are equal.
+/// The unit vector from `from` towards `to`, for any finite inputs: the
+/// robust paths' [`scaled_offset`] already takes overflowing differences at
+/// half scale and rescales by a power of two, so neither huge nor tiny
+/// separations lose the direction. `None` if the points are equal.
 pub(crate) fn unit_direction(from: [f64; 3], to: [f64; 3]) -> Option<[f64; 3]> {
-    let mut d = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
-    if !d.iter().all(|c| c.is_finite()) {
-        d = [0, 1, 2].map(|i| to[i] * 0.5 - from[i] * 0.5);
-    }
-    let largest = d.iter().fold(0.0_f64, |m, &c| m.max(libm::fabs(c)));
-    if largest == 0.0 {
-        return None;
-    }
-    let d = d.map(|c| c / largest);
+    let (d, _) = scaled_offset(from, to)?;
     let len = libm::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     Some(d.map(|c| c / len))
 }
