@@ -90,6 +90,9 @@ pub(crate) trait KernelReal: Real {
     const EXP2: (&'static [f64], &'static [f64]);
     /// `log2` atanh-form polynomial per tier: (precise, fast).
     const LOG2_ATANH: (&'static [f64], &'static [f64]);
+    /// `log2(1 − v)` direct-form polynomial (`v` up to 1/2) per tier:
+    /// (precise, fast).
+    const LOG2_DIRECT: (&'static [f64], &'static [f64]);
 }
 
 impl KernelReal for f32 {
@@ -105,6 +108,8 @@ impl KernelReal for f32 {
     const EXP2: (&'static [f64], &'static [f64]) = (&coef::EXP2_F32_PRECISE, &coef::EXP2_F32_FAST);
     const LOG2_ATANH: (&'static [f64], &'static [f64]) =
         (&coef::LOG2_ATANH_F32_PRECISE, &coef::LOG2_ATANH_F32_FAST);
+    const LOG2_DIRECT: (&'static [f64], &'static [f64]) =
+        (&coef::LOG2_DIRECT_F32_PRECISE, &coef::LOG2_DIRECT_F32_FAST);
 }
 
 impl KernelReal for f64 {
@@ -118,4 +123,6 @@ impl KernelReal for f64 {
     const EXP2: (&'static [f64], &'static [f64]) = (&coef::EXP2_F64_PRECISE, &coef::EXP2_F64_FAST);
     const LOG2_ATANH: (&'static [f64], &'static [f64]) =
         (&coef::LOG2_ATANH_F64_PRECISE, &coef::LOG2_ATANH_F64_FAST);
+    const LOG2_DIRECT: (&'static [f64], &'static [f64]) =
+        (&coef::LOG2_DIRECT_F64_PRECISE, &coef::LOG2_DIRECT_F64_FAST);
 }

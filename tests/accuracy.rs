@@ -955,6 +955,33 @@ fn integer_tightness_chain_matches_the_real_power() {
     versus.finish("integer tightness against the next float up");
 }
 
+/// Profiles that end by 60° take `log2(1 − u)` from the direct polynomial
+/// in `u` (no range reduction, no division); the unit tests of
+/// `curves/pow.rs` hold it against the exact power on all of `[0, 1/2]`.
+/// Here lights on that path, up to the 60° limit, meet both tiers on every
+/// path, as do lights just beyond it (the general `log2`).
+#[test]
+fn cones_within_60_degrees_meet_both_tiers() {
+    let mut rng = Rng::new(0x5EED_000A);
+    let mut report = Report::default();
+    for (r, f) in [
+        (20.0, 59.99),
+        (20.0, 60.01),
+        (59.99, 59.99),
+        (60.01, 60.01),
+        (0.5, 59.99),
+        (30.0, 45.0),
+        (0.01, 0.05),
+    ] {
+        for t in [0.5, 7.3, 33.3, 100.5] {
+            let spec = oblique(r, f, t);
+            let points = random_points(&mut rng, &spec, SHORTCUT_POINTS, true);
+            check_light32(&spec, &points, &mut report, "");
+        }
+    }
+    report.finish("cones within 60° (direct log2) and just beyond against the tier bounds");
+}
+
 #[test]
 fn lights_without_a_band_meet_both_tiers() {
     let mut rng = Rng::new(0x5EED_0006);

@@ -12,6 +12,9 @@
 //! * `LOG2_ATANH_*`: g(z) = Σ c_k z^k ≈ 2·atanh(√z) / (√z · ln 2) on
 //!   z ∈ [0, ((√2−1)/(√2+1))²] = [0, (3 − 2√2)²]. Used as log2(m) = s·g(s²) with
 //!   s = (m − 1)/(m + 1), m ∈ [√½, √2].
+//! * `LOG2_DIRECT_*`: q(v) = Σ c_k v^k ≈ −log2(1 − v) / v on v ∈ [0, 1/2].
+//!   Used as log2(1 − v) = −v·q(v) for cones up to 60°: no range reduction and no
+//!   division.
 //!
 //! All arrays are `f64`, in ascending power order; the `F32_*` arrays hold values
 //! that are exactly representable in `f32`, so `c as f32` is exact.
@@ -22,7 +25,7 @@
 /// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.311e-10 ≈ 2^-32.01.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
-/// ~2^-24 relative): smallest degree within 1% of the best achievable error.
+/// ~2^-24 relative): smallest degree within 10% of the best achievable error.
 pub(crate) const EXP2_F32_PRECISE: [f64; 8] = [
     1.0,
     0.6931471824645996,
@@ -86,7 +89,7 @@ pub(crate) const EXP2_F64_FAST: [f64; 7] = [
 /// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
-/// ~2^-24 relative): smallest degree within 1% of the best achievable error.
+/// ~2^-24 relative): smallest degree within 10% of the best achievable error.
 pub(crate) const LOG2_ATANH_F32_PRECISE: [f64; 4] = [
     2.885390043258667,
     0.9617988467216492,
@@ -127,6 +130,83 @@ pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
     0.5767143839854554,
     0.4317358786281557,
 ];
+/// −log2(1 − v)/v on [0, 1/2], degree 9, max relative error 7.835e-08
+/// (measured in f32 Horner with these coefficients: 7.835e-08 ≈ 2^-23.61).
+/// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
+/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// error: 3.538e-09 ≈ 2^-28.07.
+/// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
+/// ~2^-24 relative): smallest degree within 10% of the best achievable error.
+pub(crate) const LOG2_DIRECT_F32_PRECISE: [f64; 10] = [
+    1.4426950216293335,
+    0.7213494777679443,
+    0.4807714819908142,
+    0.36379265785217285,
+    0.2500079572200775,
+    0.5097876787185669,
+    -0.9139248132705688,
+    2.9528374671936035,
+    -3.6826651096343994,
+    2.5617058277130127,
+];
+/// −log2(1 − v)/v on [0, 1/2], degree 5, max relative error 6.580e-06
+/// (measured in f32 Horner with these coefficients: 6.580e-06 ≈ 2^-17.21).
+/// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
+/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// error: 6.491e-06 ≈ 2^-17.23.
+/// Target: max relative error <= 2^-15 (smallest degree meeting it).
+pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
+    1.4426857233047485,
+    0.7226393818855286,
+    0.45253175497055054,
+    0.5819295048713684,
+    -0.4488135576248169,
+    1.221068024635315,
+];
+/// −log2(1 − v)/v on [0, 1/2], degree 18, max relative error 3.947e-16
+/// (measured in f64 Horner with these coefficients: 3.947e-16 ≈ 2^-51.17).
+/// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
+/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// error: 2.482e-16 ≈ 2^-51.84.
+/// Target: max relative error <= 2^-51 (smallest degree meeting it).
+pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 19] = [
+    1.4426950408889638,
+    0.7213475204439722,
+    0.4808983470832642,
+    0.3606737489782627,
+    0.2885395622987411,
+    0.24043255841676353,
+    0.20642920088792555,
+    0.17575647306138953,
+    0.20641086977611037,
+    -0.2006056069833619,
+    2.077234602128515,
+    -8.232364694744202,
+    27.412142799593653,
+    -67.4373003144539,
+    124.61686086618812,
+    -166.06912720044156,
+    152.24515366103725,
+    -85.98818678102232,
+    23.049986141193276,
+];
+/// −log2(1 − v)/v on [0, 1/2], degree 8, max relative error 2.273e-08
+/// (measured in f64 Horner with these coefficients: 2.273e-08 ≈ 2^-25.39).
+/// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
+/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// error: 2.273e-08 ≈ 2^-25.39.
+/// Target: max relative error <= 2^-25 (smallest degree meeting it).
+pub(crate) const LOG2_DIRECT_F64_FAST: [f64; 9] = [
+    1.442695073680868,
+    0.7213372088464748,
+    0.4814282222971821,
+    0.35029368021752993,
+    0.3889689974341119,
+    -0.29364468786638237,
+    1.8144340721653707,
+    -2.446539631033708,
+    2.07907929119617,
+];
 
 #[cfg(test)]
 mod tests {
@@ -158,6 +238,10 @@ mod tests {
     const LOG2_ATANH_F32_FAST_ERR: f64 = 2.2310610534854936e-5;
     const LOG2_ATANH_F64_PRECISE_ERR: f64 = 2.81433886971384e-16;
     const LOG2_ATANH_F64_FAST_ERR: f64 = 6.893351385010698e-10;
+    const LOG2_DIRECT_F32_PRECISE_ERR: f64 = 7.835117848485277e-8;
+    const LOG2_DIRECT_F32_FAST_ERR: f64 = 6.57965782976807e-6;
+    const LOG2_DIRECT_F64_PRECISE_ERR: f64 = 3.946614555253698e-16;
+    const LOG2_DIRECT_F64_FAST_ERR: f64 = 2.2729616190908735e-8;
 
     fn grid(a: f64, b: f64) -> Vec<f64> {
         (0..=N)
@@ -287,6 +371,45 @@ mod tests {
             "LOG2_ATANH_F64_PRECISE",
             e,
             LOG2_ATANH_F64_PRECISE_ERR + 1.7763568394002505e-15,
+        );
+    }
+
+    fn log2_direct_ref(v: f64) -> f64 {
+        if v == 0.0 {
+            1.0 / core::f64::consts::LN_2
+        } else {
+            -libm::log1p(-v) / (v * core::f64::consts::LN_2)
+        }
+    }
+
+    #[test]
+    fn log2_direct_tables() {
+        assert_f32_exact(&LOG2_DIRECT_F32_PRECISE);
+        assert_f32_exact(&LOG2_DIRECT_F32_FAST);
+        let e = max_rel_f32(&LOG2_DIRECT_F32_PRECISE, 0.0, 0.5, log2_direct_ref);
+        check(
+            "LOG2_DIRECT_F32_PRECISE",
+            e,
+            LOG2_DIRECT_F32_PRECISE_ERR + SLACK_FAST,
+        );
+        let e = max_rel_f32(&LOG2_DIRECT_F32_FAST, 0.0, 0.5, log2_direct_ref);
+        check(
+            "LOG2_DIRECT_F32_FAST",
+            e,
+            LOG2_DIRECT_F32_FAST_ERR + SLACK_FAST,
+        );
+        let e = max_rel_f64(&LOG2_DIRECT_F64_FAST, 0.0, 0.5, log2_direct_ref);
+        check(
+            "LOG2_DIRECT_F64_FAST",
+            e,
+            LOG2_DIRECT_F64_FAST_ERR + SLACK_FAST,
+        );
+        // f64 reference (log1p, mul, div) is good to ~3 ulp: documented bound + 2^-49.
+        let e = max_rel_f64(&LOG2_DIRECT_F64_PRECISE, 0.0, 0.5, log2_direct_ref);
+        check(
+            "LOG2_DIRECT_F64_PRECISE",
+            e,
+            LOG2_DIRECT_F64_PRECISE_ERR + 1.7763568394002505e-15,
         );
     }
 

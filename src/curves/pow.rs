@@ -21,11 +21,12 @@ pub(crate) const EXP2_FLUSH: f64 = -64.0;
 /// vector register spilled around it.
 const EXP2_FLUSH_VALUE: f64 = 5.421_010_862_427_522e-20;
 
-/// The two polynomial tables of one accuracy tier.
+/// The polynomial tables of one accuracy tier.
 #[derive(Clone, Copy)]
 pub(crate) struct PowTables {
     exp2: &'static [f64],
     log2_atanh: &'static [f64],
+    log2_direct: &'static [f64],
 }
 
 impl PowTables {
@@ -37,6 +38,7 @@ impl PowTables {
         PowTables {
             exp2: pick(R::EXP2),
             log2_atanh: pick(R::LOG2_ATANH),
+            log2_direct: pick(R::LOG2_DIRECT),
         }
     }
 }
@@ -133,12 +135,69 @@ pub(crate) fn pow_one_minus<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
     exp2_nonpositive(t * log2_one_minus(v, tables), tables)
 }
 
+/// Where the direct form of `log2(1 − v)` holds: `v` up to this (cones up
+/// to 60°).
+pub(crate) const DIRECT_V_MAX: f64 = 0.5;
+
+/// [`pow_one_minus`] for `v` in `[0, DIRECT_V_MAX]`: `log2(1 − v)` as
+/// `−v · q(v)`, one polynomial in `v` itself, with no range reduction, no
+/// division and no rounding of `1 − v` (lanes beyond the interval get a
+/// finite value of no accuracy, for the caller to discard).
+#[inline(always)]
+pub(crate) fn pow_one_minus_near<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
+    let v = v.min(V::splat(V::Real::from_f64(DIRECT_V_MAX)));
+    let minus_t_v = V::splat(V::Real::ZERO) - t * v;
+    exp2_nonpositive(minus_t_v * horner(v, tables.log2_direct), tables)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{EXP2_FLUSH, EXP2_FLUSH_VALUE};
+    use super::{
+        pow_one_minus, pow_one_minus_near, PowTables, DIRECT_V_MAX, EXP2_FLUSH, EXP2_FLUSH_VALUE,
+    };
 
     #[test]
     fn flush_value_is_two_to_the_flush_exponent() {
         assert_eq!(EXP2_FLUSH_VALUE, libm::exp2(EXP2_FLUSH));
+    }
+
+    /// The direct form against `exp(t · log1p(−v))` in f64 on a grid of `[0, 1/2]`
+    /// (and against the general form), for both types and tiers: within
+    /// each tier's absolute tolerance of the power, `2^-20` (f32 precise),
+    /// `2^-12` (fast) and `2^-44` (f64 precise).
+    #[test]
+    fn direct_form_matches_pow() {
+        const N: u32 = 20_000;
+        for t in [0.25, 1.5, 7.3, 33.3, 100.5, 1000.5] {
+            for i in 0..=N {
+                let v = DIRECT_V_MAX * f64::from(i) / f64::from(N);
+                let v32 = v as f32;
+                for (fast, bound32, bound64) in [
+                    (false, 2f64.powi(-21), 2f64.powi(-46)),
+                    (true, 2f64.powi(-14), 2f64.powi(-14)),
+                ] {
+                    let exact = libm::exp(f64::from(t as f32) * libm::log1p(-f64::from(v32)));
+                    let tables = PowTables::new::<f32>(fast);
+                    let near = f64::from(pow_one_minus_near(v32, t as f32, &tables));
+                    let general = f64::from(pow_one_minus(v32, t as f32, &tables));
+                    assert!(
+                        (near - exact).abs() <= bound32,
+                        "f32 fast={fast} v={v32} t={t}: {near} vs {exact}"
+                    );
+                    assert!(
+                        (near - general).abs() <= 2.0 * bound32,
+                        "f32 fast={fast} v={v32} t={t}: {near} vs general {general}"
+                    );
+
+                    let exact = libm::exp(t * libm::log1p(-v));
+                    let tables = PowTables::new::<f64>(fast);
+                    let near = pow_one_minus_near(v, t, &tables);
+                    assert!(
+                        (near - exact).abs() <= bound64,
+                        "f64 fast={fast} v={v} t={t}: {near} vs {exact}"
+                    );
+                }
+            }
+        }
     }
 }

@@ -7,7 +7,7 @@
 //! lets one kernel serve both, and working in the versine rather than the
 //! cosine is what keeps narrow spotlight cones exact in `f32`.
 
-use crate::curves::pow::EXP2_FLUSH;
+use crate::curves::pow::{DIRECT_V_MAX, EXP2_FLUSH};
 use crate::real::Real;
 
 /// The band, decided when the light is built.
@@ -30,6 +30,9 @@ pub(crate) enum Power {
     Int(u32),
     /// Anything else: `exp2(t · log2(1 − u))`.
     Real,
+    /// [`Real`](Self::Real) for a profile that is 0 beyond
+    /// `u = DIRECT_V_MAX`: `log2(1 − u)` by the direct polynomial.
+    RealNear,
 }
 
 /// Integer tightness up to this uses the multiply chain: at most 12
@@ -67,6 +70,8 @@ impl<F: Real> Profile<F> {
             Power::None
         } else if tightness <= MAX_CHAIN_POWER && libm::trunc(tightness) == tightness {
             Power::Int(tightness as u32)
+        } else if band != Band::None && u_edge <= DIRECT_V_MAX {
+            Power::RealNear
         } else {
             Power::Real
         };

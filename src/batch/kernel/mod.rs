@@ -28,7 +28,7 @@ use core::marker::PhantomData;
 
 use super::lanes::Lanes;
 use super::{BatchReal, Kernel, LaneJob};
-use crate::curves::pow::{pow_one_minus, PowTables};
+use crate::curves::pow::{pow_one_minus, pow_one_minus_near, PowTables};
 use crate::lights::profile::{Band, Power, Profile};
 use crate::real::Real;
 
@@ -38,6 +38,7 @@ pub(crate) const BAND_SMOOTH: u8 = 2;
 pub(crate) const POWER_NONE: u8 = 0;
 pub(crate) const POWER_INT: u8 = 1;
 pub(crate) const POWER_REAL: u8 = 2;
+pub(crate) const POWER_REAL_NEAR: u8 = 3;
 
 /// The widest vector any kernel uses, in elements (AVX-512, `f32`).
 pub(crate) const MAX_WIDTH: usize = 16;
@@ -65,6 +66,7 @@ fn by_power<W: WithProfile, const BAND: u8>(power: Power, fast: bool, job: W) ->
         Power::None => by_tier::<W, BAND, POWER_NONE>(fast, job),
         Power::Int(_) => by_tier::<W, BAND, POWER_INT>(fast, job),
         Power::Real => by_tier::<W, BAND, POWER_REAL>(fast, job),
+        Power::RealNear => by_tier::<W, BAND, POWER_REAL_NEAR>(fast, job),
     }
 }
 
@@ -132,6 +134,7 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
             V::select(within, chain, zero)
         }
         POWER_REAL => pow_one_minus(u.min(one), p.tightness, &p.tables),
+        POWER_REAL_NEAR => pow_one_minus_near(u, p.tightness, &p.tables),
         _ => one,
     };
     if BAND == BAND_NONE {
