@@ -29,8 +29,9 @@ when the extrema are level to 1e-12 relative.
 
 The high-precision coefficients are then rounded to the target type (f32 via
 round-to-nearest at 24 bits directly from the mpmath value, f64 at 53 bits),
-and the error is MEASURED by evaluating the rounded polynomial by plain
-Horner (no FMA) in the target type -- f32 rounding per operation is emulated
+and the error is MEASURED by evaluating the rounded polynomial as the
+kernels do, by second-order Horner (even and odd coefficients as two Horner
+chains in x^2, then even + x * odd; no FMA) in the target type -- f32 rounding per operation is emulated
 with struct.pack('f') -- on a dense grid of 100 000 intervals (100 001 points
 including both endpoints; for f32 the grid points are themselves rounded to
 f32), against an mpmath reference of the function at the (rounded) input.
@@ -291,18 +292,44 @@ def log2_direct_fit(n):
 # ---------------------------------------------------------------------------
 
 
+# The kernels evaluate every table by second-order Horner (`polynomial` in
+# src/curves/pow.rs): with three or more coefficients, the even and the odd
+# ones as two Horner chains in x^2, then even + x * odd; plain Horner below
+# that. These emulate it operation for operation, unfused.
+
+
 def horner_f64(c, x):
-    acc = c[-1]
-    for k in range(len(c) - 2, -1, -1):
-        acc = acc * x + c[k]
-    return acc
+    if len(c) < 3:
+        acc = c[-1]
+        for k in range(len(c) - 2, -1, -1):
+            acc = acc * x + c[k]
+        return acc
+    y = x * x
+    even, odd = c[0::2], c[1::2]
+    e = even[-1]
+    for k in range(len(even) - 2, -1, -1):
+        e = e * y + even[k]
+    o = odd[-1]
+    for k in range(len(odd) - 2, -1, -1):
+        o = o * y + odd[k]
+    return o * x + e
 
 
 def horner_f32(c, x):
-    acc = c[-1]
-    for k in range(len(c) - 2, -1, -1):
-        acc = f32(f32(acc * x) + c[k])
-    return acc
+    if len(c) < 3:
+        acc = c[-1]
+        for k in range(len(c) - 2, -1, -1):
+            acc = f32(f32(acc * x) + c[k])
+        return acc
+    y = f32(x * x)
+    even, odd = c[0::2], c[1::2]
+    e = even[-1]
+    for k in range(len(even) - 2, -1, -1):
+        e = f32(f32(e * y) + even[k])
+    o = odd[-1]
+    for k in range(len(odd) - 2, -1, -1):
+        o = f32(f32(o * y) + odd[k])
+    return f32(f32(o * x) + e)
 
 
 class Grid:
@@ -418,9 +445,9 @@ def doc_for(func_desc, interval, r, extra):
     e = r["err"]
     lines = [
         "/// %s on %s, degree %d, max relative error %.3e" % (func_desc, interval, r["degree"], e),
-        "/// (measured in %s Horner with these coefficients: %s)." % (ty, fmt_err(e)),
+        "/// (measured in %s second-order Horner with these coefficients: %s)." % (ty, fmt_err(e)),
         "/// Method: Remez exchange on relative error (mpmath, %d digits)%s, coefficients" % (mp.dps, extra),
-        "/// rounded to nearest %s; Horner without FMA on %d grid points. Unrounded minimax" % (ty, GRID_N + 1),
+        "/// rounded to nearest %s; second-order Horner without FMA on %d grid points. Unrounded minimax" % (ty, GRID_N + 1),
         "/// error: %s." % fmt_err(float(r["minimax"])),
     ]
     if not r["met"]:
@@ -456,9 +483,10 @@ def generate(exp_res, log_res, direct_res, zmax64):
     L.append("//!")
     L.append("//! Method: a real Remez exchange on the *relative* error, in 50-digit arithmetic")
     L.append("//! (mpmath), then each coefficient rounded to nearest in the target type. The")
-    L.append("//! reported errors are measured after rounding, evaluating the polynomial by")
-    L.append("//! Horner (no FMA) in the target type on a grid of %d points including both" % (GRID_N + 1))
-    L.append("//! endpoints, against a high-precision reference.")
+    L.append("//! reported errors are measured after rounding, evaluating the polynomial as")
+    L.append("//! `polynomial` in `pow.rs` does, by second-order Horner (no FMA), in the")
+    L.append("//! target type on a grid of %d points including both endpoints, against a" % (GRID_N + 1))
+    L.append("//! high-precision reference.")
     L.append("//!")
     L.append("//! * `EXP2_*`: p(r) = Σ c_k r^k ≈ 2^r on r ∈ [-0.5, 0.5], with c_0 = 1 exactly")
     L.append("//!   (so p(0) = 1 exactly).")
@@ -508,7 +536,7 @@ TEST_TEMPLATE = r"""
 mod tests {
     //! Re-checks every table on the same grid the generator measured on
     //! (x_i = a + (b - a)·i/N, N = @GRID_N@, rounded to f32 for the f32 tables),
-    //! Horner in the target type (no FMA), against an f64 reference.
+    //! second-order Horner in the target type (no FMA), against an f64 reference.
     //!
     //! The f64 references (`exp2`, `atanh`/`sqrt`) are only good to a few ulp
     //! (~2^-52 .. 2^-50 relative), which is irrelevant for the f32 tables and the
@@ -534,20 +562,38 @@ mod tests {
             .collect()
     }
 
+    /// Second-order Horner, unfused, as the kernels evaluate the tables
+    /// (`polynomial` in `pow.rs`).
     fn horner_f32(c: &[f64], x: f32) -> f32 {
-        let mut acc = c[c.len() - 1] as f32;
-        for &k in c[..c.len() - 1].iter().rev() {
-            acc = acc * x + k as f32;
+        let chain = |y: f32, cs: Vec<f64>| {
+            let mut acc = cs[cs.len() - 1] as f32;
+            for &k in cs[..cs.len() - 1].iter().rev() {
+                acc = acc * y + k as f32;
+            }
+            acc
+        };
+        if c.len() < 3 {
+            return chain(x, c.to_vec());
         }
-        acc
+        let even = chain(x * x, c.iter().copied().step_by(2).collect());
+        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
+        odd * x + even
     }
 
     fn horner_f64(c: &[f64], x: f64) -> f64 {
-        let mut acc = c[c.len() - 1];
-        for &k in c[..c.len() - 1].iter().rev() {
-            acc = acc * x + k;
+        let chain = |y: f64, cs: Vec<f64>| {
+            let mut acc = cs[cs.len() - 1];
+            for &k in cs[..cs.len() - 1].iter().rev() {
+                acc = acc * y + k;
+            }
+            acc
+        };
+        if c.len() < 3 {
+            return chain(x, c.to_vec());
         }
-        acc
+        let even = chain(x * x, c.iter().copied().step_by(2).collect());
+        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
+        odd * x + even
     }
 
     fn exp2_ref(r: f64) -> f64 {
@@ -741,7 +787,7 @@ def main():
         fh.write(text)
 
     print("Method: Remez exchange on relative error (mpmath, %d digits), coefficients rounded to nearest," % mp.dps)
-    print("error measured in target-precision Horner on %d points." % (GRID_N + 1))
+    print("error measured in target-precision second-order Horner on %d points." % (GRID_N + 1))
     print()
     print("%-24s %6s %-26s %-10s %s" % ("variant", "degree", "max rel err (measured)", "target", "met"))
     for prefix, res in (("EXP2", exp_res), ("LOG2_ATANH", log_res), ("LOG2_DIRECT", direct_res)):

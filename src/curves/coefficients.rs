@@ -3,9 +3,10 @@
 //!
 //! Method: a real Remez exchange on the *relative* error, in 50-digit arithmetic
 //! (mpmath), then each coefficient rounded to nearest in the target type. The
-//! reported errors are measured after rounding, evaluating the polynomial by
-//! Horner (no FMA) in the target type on a grid of 100001 points including both
-//! endpoints, against a high-precision reference.
+//! reported errors are measured after rounding, evaluating the polynomial as
+//! `polynomial` in `pow.rs` does, by second-order Horner (no FMA), in the
+//! target type on a grid of 100001 points including both endpoints, against a
+//! high-precision reference.
 //!
 //! * `EXP2_*`: p(r) = Σ c_k r^k ≈ 2^r on r ∈ [-0.5, 0.5], with c_0 = 1 exactly
 //!   (so p(0) = 1 exactly).
@@ -19,10 +20,10 @@
 //! All arrays are `f64`, in ascending power order; the `F32_*` arrays hold values
 //! that are exactly representable in `f32`, so `c as f32` is exact.
 
-/// 2^r on [-0.5, 0.5], degree 7, max relative error 8.501e-08
-/// (measured in f32 Horner with these coefficients: 8.501e-08 ≈ 2^-23.49).
+/// 2^r on [-0.5, 0.5], degree 7, max relative error 1.652e-07
+/// (measured in f32 second-order Horner with these coefficients: 1.652e-07 ≈ 2^-22.53).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.311e-10 ≈ 2^-32.01.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -36,10 +37,10 @@ pub(crate) const EXP2_F32_PRECISE: [f64; 8] = [
     0.00015461367729585618,
     1.3359826880332548e-5,
 ];
-/// 2^r on [-0.5, 0.5], degree 4, max relative error 3.629e-06
-/// (measured in f32 Horner with these coefficients: 3.629e-06 ≈ 2^-18.07).
+/// 2^r on [-0.5, 0.5], degree 4, max relative error 3.701e-06
+/// (measured in f32 second-order Horner with these coefficients: 3.701e-06 ≈ 2^-18.04).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 3.558e-06 ≈ 2^-18.10.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const EXP2_F32_FAST: [f64; 5] = [
@@ -49,29 +50,30 @@ pub(crate) const EXP2_F32_FAST: [f64; 5] = [
     0.055976882576942444,
     0.009782912209630013,
 ];
-/// 2^r on [-0.5, 0.5], degree 10, max relative error 4.414e-16
-/// (measured in f64 Horner with these coefficients: 4.414e-16 ≈ 2^-51.01).
+/// 2^r on [-0.5, 0.5], degree 11, max relative error 3.366e-16
+/// (measured in f64 second-order Horner with these coefficients: 3.366e-16 ≈ 2^-51.40).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
-/// error: 2.951e-16 ≈ 2^-51.59.
+/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// error: 1.753e-17 ≈ 2^-55.66.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
-pub(crate) const EXP2_F64_PRECISE: [f64; 11] = [
+pub(crate) const EXP2_F64_PRECISE: [f64; 12] = [
     1.0,
-    0.6931471805599516,
-    0.24022650695910472,
-    0.05550410866434658,
-    0.009618129107380713,
-    0.0013333558246480786,
-    0.00015403530800819508,
-    1.5252647747663386e-5,
-    1.3215235634185397e-6,
-    1.0210506464321466e-7,
-    7.111758783793719e-9,
+    0.6931471805599457,
+    0.24022650695910097,
+    0.05550410866479039,
+    0.009618129107607003,
+    0.0013333558153440042,
+    0.00015403530441572406,
+    1.5252727385128842e-5,
+    1.3215442675167608e-6,
+    1.0180647683556609e-7,
+    7.072570443119219e-9,
+    4.0780685976338647e-10,
 ];
 /// 2^r on [-0.5, 0.5], degree 6, max relative error 2.567e-09
-/// (measured in f64 Horner with these coefficients: 2.567e-09 ≈ 2^-28.54).
+/// (measured in f64 second-order Horner with these coefficients: 2.567e-09 ≈ 2^-28.54).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.567e-09 ≈ 2^-28.54.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const EXP2_F64_FAST: [f64; 7] = [
@@ -83,10 +85,10 @@ pub(crate) const EXP2_F64_FAST: [f64; 7] = [
     0.0013406643904791612,
     0.00015594677539862382,
 ];
-/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 5.468e-08
-/// (measured in f32 Horner with these coefficients: 5.468e-08 ≈ 2^-24.12).
+/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 9.493e-08
+/// (measured in f32 second-order Horner with these coefficients: 9.493e-08 ≈ 2^-23.33).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -97,16 +99,16 @@ pub(crate) const LOG2_ATANH_F32_PRECISE: [f64; 4] = [
     0.4317358732223511,
 ];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 1, max relative error 2.231e-05
-/// (measured in f32 Horner with these coefficients: 2.231e-05 ≈ 2^-15.45).
+/// (measured in f32 second-order Horner with these coefficients: 2.231e-05 ≈ 2^-15.45).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.226e-05 ≈ 2^-15.46.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F32_FAST: [f64; 2] = [2.8853259086608887, 0.9791280627250671];
-/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 6, max relative error 2.814e-16
-/// (measured in f64 Horner with these coefficients: 2.814e-16 ≈ 2^-51.66).
+/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 6, max relative error 3.533e-16
+/// (measured in f64 second-order Horner with these coefficients: 3.533e-16 ≈ 2^-51.33).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 1.723e-16 ≈ 2^-52.37.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F64_PRECISE: [f64; 7] = [
@@ -119,9 +121,9 @@ pub(crate) const LOG2_ATANH_F64_PRECISE: [f64; 7] = [
     0.2429289963811819,
 ];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 6.893e-10
-/// (measured in f64 Horner with these coefficients: 6.893e-10 ≈ 2^-30.43).
+/// (measured in f64 second-order Horner with these coefficients: 6.893e-10 ≈ 2^-30.43).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
@@ -130,10 +132,10 @@ pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
     0.5767143839854554,
     0.4317358786281557,
 ];
-/// −log2(1 − v)/v on [0, 1/2], degree 9, max relative error 7.835e-08
-/// (measured in f32 Horner with these coefficients: 7.835e-08 ≈ 2^-23.61).
+/// −log2(1 − v)/v on [0, 1/2], degree 9, max relative error 9.463e-08
+/// (measured in f32 second-order Horner with these coefficients: 9.463e-08 ≈ 2^-23.33).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 3.538e-09 ≈ 2^-28.07.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -149,10 +151,10 @@ pub(crate) const LOG2_DIRECT_F32_PRECISE: [f64; 10] = [
     -3.6826651096343994,
     2.5617058277130127,
 ];
-/// −log2(1 − v)/v on [0, 1/2], degree 5, max relative error 6.580e-06
-/// (measured in f32 Horner with these coefficients: 6.580e-06 ≈ 2^-17.21).
+/// −log2(1 − v)/v on [0, 1/2], degree 5, max relative error 6.601e-06
+/// (measured in f32 second-order Horner with these coefficients: 6.601e-06 ≈ 2^-17.21).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.491e-06 ≈ 2^-17.23.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
@@ -163,10 +165,10 @@ pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
     -0.4488135576248169,
     1.221068024635315,
 ];
-/// −log2(1 − v)/v on [0, 1/2], degree 18, max relative error 3.947e-16
-/// (measured in f64 Horner with these coefficients: 3.947e-16 ≈ 2^-51.17).
+/// −log2(1 − v)/v on [0, 1/2], degree 18, max relative error 4.411e-16
+/// (measured in f64 second-order Horner with these coefficients: 4.411e-16 ≈ 2^-51.01).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.482e-16 ≈ 2^-51.84.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 19] = [
@@ -191,9 +193,9 @@ pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 19] = [
     23.049986141193276,
 ];
 /// −log2(1 − v)/v on [0, 1/2], degree 8, max relative error 2.273e-08
-/// (measured in f64 Horner with these coefficients: 2.273e-08 ≈ 2^-25.39).
+/// (measured in f64 second-order Horner with these coefficients: 2.273e-08 ≈ 2^-25.39).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.273e-08 ≈ 2^-25.39.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F64_FAST: [f64; 9] = [
@@ -212,7 +214,7 @@ pub(crate) const LOG2_DIRECT_F64_FAST: [f64; 9] = [
 mod tests {
     //! Re-checks every table on the same grid the generator measured on
     //! (x_i = a + (b - a)·i/N, N = 100000, rounded to f32 for the f32 tables),
-    //! Horner in the target type (no FMA), against an f64 reference.
+    //! second-order Horner in the target type (no FMA), against an f64 reference.
     //!
     //! The f64 references (`exp2`, `atanh`/`sqrt`) are only good to a few ulp
     //! (~2^-52 .. 2^-50 relative), which is irrelevant for the f32 tables and the
@@ -230,17 +232,17 @@ mod tests {
     const Z_MAX: f64 = 0.029437251522859413;
 
     // Max relative errors measured by the generator (also in the doc comments).
-    const EXP2_F32_PRECISE_ERR: f64 = 8.500758001353781e-8;
-    const EXP2_F32_FAST_ERR: f64 = 3.6291675497230483e-6;
-    const EXP2_F64_PRECISE_ERR: f64 = 4.413909509347814e-16;
-    const EXP2_F64_FAST_ERR: f64 = 2.5667589581500654e-9;
-    const LOG2_ATANH_F32_PRECISE_ERR: f64 = 5.467996611453202e-8;
+    const EXP2_F32_PRECISE_ERR: f64 = 1.6519887329011862e-7;
+    const EXP2_F32_FAST_ERR: f64 = 3.700560468016721e-6;
+    const EXP2_F64_PRECISE_ERR: f64 = 3.366412298228646e-16;
+    const EXP2_F64_FAST_ERR: f64 = 2.566759071881615e-9;
+    const LOG2_ATANH_F32_PRECISE_ERR: f64 = 9.493200255506683e-8;
     const LOG2_ATANH_F32_FAST_ERR: f64 = 2.2310610534854936e-5;
-    const LOG2_ATANH_F64_PRECISE_ERR: f64 = 2.81433886971384e-16;
-    const LOG2_ATANH_F64_FAST_ERR: f64 = 6.893351385010698e-10;
-    const LOG2_DIRECT_F32_PRECISE_ERR: f64 = 7.835117848485277e-8;
-    const LOG2_DIRECT_F32_FAST_ERR: f64 = 6.57965782976807e-6;
-    const LOG2_DIRECT_F64_PRECISE_ERR: f64 = 3.946614555253698e-16;
+    const LOG2_ATANH_F64_PRECISE_ERR: f64 = 3.5328480751971538e-16;
+    const LOG2_ATANH_F64_FAST_ERR: f64 = 6.893351514972763e-10;
+    const LOG2_DIRECT_F32_PRECISE_ERR: f64 = 9.463435810218764e-8;
+    const LOG2_DIRECT_F32_FAST_ERR: f64 = 6.600616537384686e-6;
+    const LOG2_DIRECT_F64_PRECISE_ERR: f64 = 4.411318544621748e-16;
     const LOG2_DIRECT_F64_FAST_ERR: f64 = 2.2729616190908735e-8;
 
     fn grid(a: f64, b: f64) -> Vec<f64> {
@@ -249,20 +251,38 @@ mod tests {
             .collect()
     }
 
+    /// Second-order Horner, unfused, as the kernels evaluate the tables
+    /// (`polynomial` in `pow.rs`).
     fn horner_f32(c: &[f64], x: f32) -> f32 {
-        let mut acc = c[c.len() - 1] as f32;
-        for &k in c[..c.len() - 1].iter().rev() {
-            acc = acc * x + k as f32;
+        let chain = |y: f32, cs: Vec<f64>| {
+            let mut acc = cs[cs.len() - 1] as f32;
+            for &k in cs[..cs.len() - 1].iter().rev() {
+                acc = acc * y + k as f32;
+            }
+            acc
+        };
+        if c.len() < 3 {
+            return chain(x, c.to_vec());
         }
-        acc
+        let even = chain(x * x, c.iter().copied().step_by(2).collect());
+        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
+        odd * x + even
     }
 
     fn horner_f64(c: &[f64], x: f64) -> f64 {
-        let mut acc = c[c.len() - 1];
-        for &k in c[..c.len() - 1].iter().rev() {
-            acc = acc * x + k;
+        let chain = |y: f64, cs: Vec<f64>| {
+            let mut acc = cs[cs.len() - 1];
+            for &k in cs[..cs.len() - 1].iter().rev() {
+                acc = acc * y + k;
+            }
+            acc
+        };
+        if c.len() < 3 {
+            return chain(x, c.to_vec());
         }
-        acc
+        let even = chain(x * x, c.iter().copied().step_by(2).collect());
+        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
+        odd * x + even
     }
 
     fn exp2_ref(r: f64) -> f64 {

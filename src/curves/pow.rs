@@ -43,15 +43,32 @@ impl PowTables {
     }
 }
 
-/// `Σ c_k x^k` by Horner's rule; `coefficients` in ascending order.
+/// `Σ c_k x^k` for `coefficients` in ascending order, by second-order
+/// Horner: the even and the odd coefficients as two polynomials in `x²`,
+/// each by Horner's rule, then `even + x · odd`. The same operations as
+/// one Horner chain (plus one multiply), in two independent chains of half
+/// the length: the power's latency, which limits the scalar path and the
+/// number of chunks in flight, nearly halves. `scripts/fit_polynomials.py`
+/// measures each table's error evaluated this way.
 #[inline(always)]
-fn horner<V: Lanes>(x: V, coefficients: &[f64]) -> V {
-    let (last, rest) = coefficients
-        .split_last()
-        .expect("a polynomial has a coefficient");
-    let mut acc = V::splat(V::Real::from_f64(*last));
-    for &c in rest.iter().rev() {
-        acc = acc.mul_add(x, V::splat(V::Real::from_f64(c)));
+fn polynomial<V: Lanes>(x: V, coefficients: &[f64]) -> V {
+    if coefficients.len() < 3 {
+        return horner(x, coefficients, 0, 1);
+    }
+    let x2 = x * x;
+    let even = horner(x2, coefficients, 0, 2);
+    let odd = horner(x2, coefficients, 1, 2);
+    odd.mul_add(x, even)
+}
+
+/// `Σ_j c[first + j·step] y^j` by Horner's rule.
+#[inline(always)]
+fn horner<V: Lanes>(y: V, c: &[f64], first: usize, step: usize) -> V {
+    let mut i = first + (c.len() - 1 - first) / step * step;
+    let mut acc = V::splat(V::Real::from_f64(c[i]));
+    while i > first {
+        i -= step;
+        acc = acc.mul_add(y, V::splat(V::Real::from_f64(c[i])));
     }
     acc
 }
@@ -91,7 +108,7 @@ pub(crate) fn log2_parts<V: Lanes>(y: V, tables: &PowTables) -> (V, V) {
     let m = V::select(big, mantissa * V::splat(V::Real::from_f64(0.5)), mantissa);
     let e = V::select(big, exponent + one, exponent);
     let s = (m - one) / (m + one);
-    (e, s * horner(s * s, tables.log2_atanh))
+    (e, s * polynomial(s * s, tables.log2_atanh))
 }
 
 /// `2^(hi + lo)` for any `hi` and `lo`, clamped to
@@ -112,7 +129,7 @@ pub(crate) fn exp2_split<V: Lanes>(hi: V, lo: V, tables: &PowTables) -> V {
     let n = (z + magic) - magic;
     // Where z was clamped, r is too, so that n + r stays in the range.
     let r = ((hi - n) + lo).max(low - n).min(high - n);
-    horner(r, tables.exp2) * n.pow2i()
+    polynomial(r, tables.exp2) * n.pow2i()
 }
 
 /// `2^z` for `z <= 0`, flushed to 0 below `2^EXP2_FLUSH`.
@@ -125,7 +142,7 @@ pub(crate) fn exp2_nonpositive<V: Lanes>(z: V, tables: &PowTables) -> V {
     let magic = V::splat(V::Real::from_f64(1.5 * V::Real::ROUNDING_MAGIC));
     let n = (zc + magic) - magic;
     let r = zc - n;
-    let value = horner(r, tables.exp2) * n.pow2i();
+    let value = polynomial(r, tables.exp2) * n.pow2i();
     V::select(flush.le(z), value, V::splat(V::Real::ZERO))
 }
 
@@ -147,7 +164,7 @@ pub(crate) const DIRECT_V_MAX: f64 = 0.5;
 pub(crate) fn pow_one_minus_near<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
     let v = v.min(V::splat(V::Real::from_f64(DIRECT_V_MAX)));
     let minus_t_v = V::splat(V::Real::ZERO) - t * v;
-    exp2_nonpositive(minus_t_v * horner(v, tables.log2_direct), tables)
+    exp2_nonpositive(minus_t_v * polynomial(v, tables.log2_direct), tables)
 }
 
 #[cfg(test)]
