@@ -30,15 +30,15 @@
 ///
 /// | domain | `f32` Precise | `f32` Fast | `f64` Precise | `f64` Fast |
 /// |---|---|---|---|---|
-/// | random lights: radius 0.001°–80°, falloff up to 89°, tightness 0–100, points 0.1–1000 away, coordinates up to ±100, any direction | 1.0000 (0.399) | 0.9998 (0.036) | 1.0000 (0.101) | 1.0000 (0.002) |
-/// | `intensity_cos` on the same lights | 1.0000 (0.097) | 0.9998 (0.035) | 1.0000 (0.050) | 1.0000 (0.002) |
-/// | narrow cones from radius 0.001°, falloff 0.002° up | 0.277 | 0.028 | 0.016 | 0.002 |
-/// | tightness 63 to 1000 near the axis | 0.161 | 0.036 | 0.097 | 0.001 |
+/// | random lights: radius 0.001°–80°, falloff up to 89°, tightness 0–100, points 0.1–1000 away, coordinates up to ±100, any direction | 1.0000 (0.399) | 0.9998 (0.035) | 1.0000 (0.101) | 1.0000 (0.005) |
+/// | `intensity_cos` on the same lights | 1.0000 (0.138) | 0.9998 (0.035) | 1.0000 (0.050) | 1.0000 (0.004) |
+/// | narrow cones from radius 0.001°, falloff 0.002° up | 0.277 | 0.017 | 0.016 | 0.004 |
+/// | tightness 63 to 1000 near the axis | 0.179 | 0.036 | 0.097 | 0.003 |
 /// | tightness 100 at 89.99° | 0.120 | 0.001 | 0.004 | 3e-10 |
-/// | lights and points 1e6–3e7 from the origin, points 1e-6 from the light, `MAX` and subnormal coordinates | 0.122 | 0.021 | 0.008 | 0.001 |
+/// | lights and points 1e6–3e7 from the origin, points 1e-6 from the light, `MAX` and subnormal coordinates | 0.122 | 0.020 | 0.008 | 0.001 |
 ///
 /// In the `Precise` tier the scalar `intensity` and the batch calls of a
-/// light agree within `2^-20` (worst 0.078 of it on the random sweep; bit
+/// light agree within `2^-20` (worst 0.19 of it on the random sweep; bit
 /// for bit on [`Kernel::Portable`](crate::Kernel::Portable) and
 /// [`Kernel::Sse2`](crate::Kernel::Sse2)).
 ///
