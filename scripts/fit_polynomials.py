@@ -30,8 +30,8 @@ when the extrema are level to 1e-12 relative.
 The high-precision coefficients are then rounded to the target type (f32 via
 round-to-nearest at 24 bits directly from the mpmath value, f64 at 53 bits),
 and the error is MEASURED by evaluating the rounded polynomial as the
-kernels do, by second-order Horner (even and odd coefficients as two Horner
-chains in x^2, then even + x * odd; no FMA) in the target type -- f32 rounding per operation is emulated
+kernels do, by Estrin's scheme (pairs c[2i] + c[2i+1] x, joined in pairs
+with x^2, x^4, ...; no FMA) in the target type -- f32 rounding per operation is emulated
 with struct.pack('f') -- on a dense grid of 100 000 intervals (100 001 points
 including both endpoints; for f32 the grid points are themselves rounded to
 f32), against an mpmath reference of the function at the (rounded) input.
@@ -292,44 +292,33 @@ def log2_direct_fit(n):
 # ---------------------------------------------------------------------------
 
 
-# The kernels evaluate every table by second-order Horner (`polynomial` in
-# src/curves/pow.rs): with three or more coefficients, the even and the odd
-# ones as two Horner chains in x^2, then even + x * odd; plain Horner below
-# that. These emulate it operation for operation, unfused.
+# The kernels evaluate every table by Estrin's scheme (`polynomial` in
+# src/curves/pow.rs): pairs c[2i] + c[2i+1] x, then pairs of those joined
+# with x^2, then with x^4, and so on (an odd one out passes up unchanged).
+# These emulate it operation for operation, unfused.
+
+
+def _estrin(c, x, rnd):
+    t = []
+    for i in range(0, len(c), 2):
+        t.append(rnd(rnd(c[i + 1] * x) + c[i]) if i + 1 < len(c) else c[i])
+    power = rnd(x * x)
+    while len(t) > 1:
+        joined = []
+        for j in range(0, len(t), 2):
+            joined.append(rnd(rnd(t[j + 1] * power) + t[j]) if j + 1 < len(t) else t[j])
+        t = joined
+        if len(t) > 1:
+            power = rnd(power * power)
+    return t[0]
 
 
 def horner_f64(c, x):
-    if len(c) < 3:
-        acc = c[-1]
-        for k in range(len(c) - 2, -1, -1):
-            acc = acc * x + c[k]
-        return acc
-    y = x * x
-    even, odd = c[0::2], c[1::2]
-    e = even[-1]
-    for k in range(len(even) - 2, -1, -1):
-        e = e * y + even[k]
-    o = odd[-1]
-    for k in range(len(odd) - 2, -1, -1):
-        o = o * y + odd[k]
-    return o * x + e
+    return _estrin(c, x, lambda v: v)
 
 
 def horner_f32(c, x):
-    if len(c) < 3:
-        acc = c[-1]
-        for k in range(len(c) - 2, -1, -1):
-            acc = f32(f32(acc * x) + c[k])
-        return acc
-    y = f32(x * x)
-    even, odd = c[0::2], c[1::2]
-    e = even[-1]
-    for k in range(len(even) - 2, -1, -1):
-        e = f32(f32(e * y) + even[k])
-    o = odd[-1]
-    for k in range(len(odd) - 2, -1, -1):
-        o = f32(f32(o * y) + odd[k])
-    return f32(f32(o * x) + e)
+    return _estrin(c, x, f32)
 
 
 class Grid:
@@ -445,9 +434,9 @@ def doc_for(func_desc, interval, r, extra):
     e = r["err"]
     lines = [
         "/// %s on %s, degree %d, max relative error %.3e" % (func_desc, interval, r["degree"], e),
-        "/// (measured in %s second-order Horner with these coefficients: %s)." % (ty, fmt_err(e)),
+        "/// (measured in %s by Estrin's scheme with these coefficients: %s)." % (ty, fmt_err(e)),
         "/// Method: Remez exchange on relative error (mpmath, %d digits)%s, coefficients" % (mp.dps, extra),
-        "/// rounded to nearest %s; second-order Horner without FMA on %d grid points. Unrounded minimax" % (ty, GRID_N + 1),
+        "/// rounded to nearest %s; Estrin's scheme without FMA on %d grid points. Unrounded minimax" % (ty, GRID_N + 1),
         "/// error: %s." % fmt_err(float(r["minimax"])),
     ]
     if not r["met"]:
@@ -484,7 +473,7 @@ def generate(exp_res, log_res, direct_res, zmax64):
     L.append("//! Method: a real Remez exchange on the *relative* error, in 50-digit arithmetic")
     L.append("//! (mpmath), then each coefficient rounded to nearest in the target type. The")
     L.append("//! reported errors are measured after rounding, evaluating the polynomial as")
-    L.append("//! `polynomial` in `pow.rs` does, by second-order Horner (no FMA), in the")
+    L.append("//! `polynomial` in `pow.rs` does, by Estrin's scheme (no FMA), in the")
     L.append("//! target type on a grid of %d points including both endpoints, against a" % (GRID_N + 1))
     L.append("//! high-precision reference.")
     L.append("//!")
@@ -536,7 +525,7 @@ TEST_TEMPLATE = r"""
 mod tests {
     //! Re-checks every table on the same grid the generator measured on
     //! (x_i = a + (b - a)·i/N, N = @GRID_N@, rounded to f32 for the f32 tables),
-    //! second-order Horner in the target type (no FMA), against an f64 reference.
+    //! Estrin's scheme in the target type (no FMA), against an f64 reference.
     //!
     //! The f64 references (`exp2`, `atanh`/`sqrt`) are only good to a few ulp
     //! (~2^-52 .. 2^-50 relative), which is irrelevant for the f32 tables and the
@@ -562,38 +551,36 @@ mod tests {
             .collect()
     }
 
-    /// Second-order Horner, unfused, as the kernels evaluate the tables
+    /// Estrin's scheme, unfused, as the kernels evaluate the tables
     /// (`polynomial` in `pow.rs`).
-    fn horner_f32(c: &[f64], x: f32) -> f32 {
-        let chain = |y: f32, cs: Vec<f64>| {
-            let mut acc = cs[cs.len() - 1] as f32;
-            for &k in cs[..cs.len() - 1].iter().rev() {
-                acc = acc * y + k as f32;
+    fn estrin<T: Copy + core::ops::Mul<Output = T> + core::ops::Add<Output = T>>(
+        c: &[T],
+        x: T,
+    ) -> T {
+        let mut t: Vec<T> = c
+            .chunks(2)
+            .map(|p| if p.len() == 2 { p[1] * x + p[0] } else { p[0] })
+            .collect();
+        let mut power = x * x;
+        while t.len() > 1 {
+            t = t
+                .chunks(2)
+                .map(|p| if p.len() == 2 { p[1] * power + p[0] } else { p[0] })
+                .collect();
+            if t.len() > 1 {
+                power = power * power;
             }
-            acc
-        };
-        if c.len() < 3 {
-            return chain(x, c.to_vec());
         }
-        let even = chain(x * x, c.iter().copied().step_by(2).collect());
-        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
-        odd * x + even
+        t[0]
+    }
+
+    fn horner_f32(c: &[f64], x: f32) -> f32 {
+        let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
+        estrin(&c, x)
     }
 
     fn horner_f64(c: &[f64], x: f64) -> f64 {
-        let chain = |y: f64, cs: Vec<f64>| {
-            let mut acc = cs[cs.len() - 1];
-            for &k in cs[..cs.len() - 1].iter().rev() {
-                acc = acc * y + k;
-            }
-            acc
-        };
-        if c.len() < 3 {
-            return chain(x, c.to_vec());
-        }
-        let even = chain(x * x, c.iter().copied().step_by(2).collect());
-        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
-        odd * x + even
+        estrin(c, x)
     }
 
     fn exp2_ref(r: f64) -> f64 {
@@ -787,7 +774,7 @@ def main():
         fh.write(text)
 
     print("Method: Remez exchange on relative error (mpmath, %d digits), coefficients rounded to nearest," % mp.dps)
-    print("error measured in target-precision second-order Horner on %d points." % (GRID_N + 1))
+    print("error measured by Estrin's scheme in the target precision on %d points." % (GRID_N + 1))
     print()
     print("%-24s %6s %-26s %-10s %s" % ("variant", "degree", "max rel err (measured)", "target", "met"))
     for prefix, res in (("EXP2", exp_res), ("LOG2_ATANH", log_res), ("LOG2_DIRECT", direct_res)):

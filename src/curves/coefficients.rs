@@ -4,7 +4,7 @@
 //! Method: a real Remez exchange on the *relative* error, in 50-digit arithmetic
 //! (mpmath), then each coefficient rounded to nearest in the target type. The
 //! reported errors are measured after rounding, evaluating the polynomial as
-//! `polynomial` in `pow.rs` does, by second-order Horner (no FMA), in the
+//! `polynomial` in `pow.rs` does, by Estrin's scheme (no FMA), in the
 //! target type on a grid of 100001 points including both endpoints, against a
 //! high-precision reference.
 //!
@@ -20,27 +20,26 @@
 //! All arrays are `f64`, in ascending power order; the `F32_*` arrays hold values
 //! that are exactly representable in `f32`, so `c as f32` is exact.
 
-/// 2^r on [-0.5, 0.5], degree 7, max relative error 1.652e-07
-/// (measured in f32 second-order Horner with these coefficients: 1.652e-07 ≈ 2^-22.53).
+/// 2^r on [-0.5, 0.5], degree 6, max relative error 1.623e-07
+/// (measured in f32 by Estrin's scheme with these coefficients: 1.623e-07 ≈ 2^-22.55).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
-/// error: 2.311e-10 ≈ 2^-32.01.
+/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// error: 2.567e-09 ≈ 2^-28.54.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
-pub(crate) const EXP2_F32_PRECISE: [f64; 8] = [
+pub(crate) const EXP2_F32_PRECISE: [f64; 7] = [
     1.0,
-    0.6931471824645996,
-    0.24022650718688965,
-    0.055504005402326584,
-    0.009618056938052177,
-    0.0013341951416805387,
-    0.00015461367729585618,
-    1.3359826880332548e-5,
+    0.6931472420692444,
+    0.24022652208805084,
+    0.055503103882074356,
+    0.009617692790925503,
+    0.0013406643411144614,
+    0.00015594677824992687,
 ];
-/// 2^r on [-0.5, 0.5], degree 4, max relative error 3.701e-06
-/// (measured in f32 second-order Horner with these coefficients: 3.701e-06 ≈ 2^-18.04).
+/// 2^r on [-0.5, 0.5], degree 4, max relative error 3.698e-06
+/// (measured in f32 by Estrin's scheme with these coefficients: 3.698e-06 ≈ 2^-18.04).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 3.558e-06 ≈ 2^-18.10.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const EXP2_F32_FAST: [f64; 5] = [
@@ -50,10 +49,10 @@ pub(crate) const EXP2_F32_FAST: [f64; 5] = [
     0.055976882576942444,
     0.009782912209630013,
 ];
-/// 2^r on [-0.5, 0.5], degree 11, max relative error 3.366e-16
-/// (measured in f64 second-order Horner with these coefficients: 3.366e-16 ≈ 2^-51.40).
+/// 2^r on [-0.5, 0.5], degree 11, max relative error 3.856e-16
+/// (measured in f64 by Estrin's scheme with these coefficients: 3.856e-16 ≈ 2^-51.20).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 1.753e-17 ≈ 2^-55.66.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const EXP2_F64_PRECISE: [f64; 12] = [
@@ -71,9 +70,9 @@ pub(crate) const EXP2_F64_PRECISE: [f64; 12] = [
     4.0780685976338647e-10,
 ];
 /// 2^r on [-0.5, 0.5], degree 6, max relative error 2.567e-09
-/// (measured in f64 second-order Horner with these coefficients: 2.567e-09 ≈ 2^-28.54).
+/// (measured in f64 by Estrin's scheme with these coefficients: 2.567e-09 ≈ 2^-28.54).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.567e-09 ≈ 2^-28.54.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const EXP2_F64_FAST: [f64; 7] = [
@@ -85,10 +84,10 @@ pub(crate) const EXP2_F64_FAST: [f64; 7] = [
     0.0013406643904791612,
     0.00015594677539862382,
 ];
-/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 9.493e-08
-/// (measured in f32 second-order Horner with these coefficients: 9.493e-08 ≈ 2^-23.33).
+/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 9.476e-08
+/// (measured in f32 by Estrin's scheme with these coefficients: 9.476e-08 ≈ 2^-23.33).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -99,16 +98,16 @@ pub(crate) const LOG2_ATANH_F32_PRECISE: [f64; 4] = [
     0.4317358732223511,
 ];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 1, max relative error 2.231e-05
-/// (measured in f32 second-order Horner with these coefficients: 2.231e-05 ≈ 2^-15.45).
+/// (measured in f32 by Estrin's scheme with these coefficients: 2.231e-05 ≈ 2^-15.45).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.226e-05 ≈ 2^-15.46.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F32_FAST: [f64; 2] = [2.8853259086608887, 0.9791280627250671];
-/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 6, max relative error 3.533e-16
-/// (measured in f64 second-order Horner with these coefficients: 3.533e-16 ≈ 2^-51.33).
+/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 6, max relative error 4.240e-16
+/// (measured in f64 by Estrin's scheme with these coefficients: 4.240e-16 ≈ 2^-51.07).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 1.723e-16 ≈ 2^-52.37.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F64_PRECISE: [f64; 7] = [
@@ -121,9 +120,9 @@ pub(crate) const LOG2_ATANH_F64_PRECISE: [f64; 7] = [
     0.2429289963811819,
 ];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 6.893e-10
-/// (measured in f64 second-order Horner with these coefficients: 6.893e-10 ≈ 2^-30.43).
+/// (measured in f64 by Estrin's scheme with these coefficients: 6.893e-10 ≈ 2^-30.43).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
@@ -132,10 +131,10 @@ pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
     0.5767143839854554,
     0.4317358786281557,
 ];
-/// −log2(1 − v)/v on [0, 1/2], degree 9, max relative error 9.463e-08
-/// (measured in f32 second-order Horner with these coefficients: 9.463e-08 ≈ 2^-23.33).
+/// −log2(1 − v)/v on [0, 1/2], degree 9, max relative error 1.558e-07
+/// (measured in f32 by Estrin's scheme with these coefficients: 1.558e-07 ≈ 2^-22.61).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 3.538e-09 ≈ 2^-28.07.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -151,10 +150,10 @@ pub(crate) const LOG2_DIRECT_F32_PRECISE: [f64; 10] = [
     -3.6826651096343994,
     2.5617058277130127,
 ];
-/// −log2(1 − v)/v on [0, 1/2], degree 5, max relative error 6.601e-06
-/// (measured in f32 second-order Horner with these coefficients: 6.601e-06 ≈ 2^-17.21).
+/// −log2(1 − v)/v on [0, 1/2], degree 5, max relative error 6.633e-06
+/// (measured in f32 by Estrin's scheme with these coefficients: 6.633e-06 ≈ 2^-17.20).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.491e-06 ≈ 2^-17.23.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
@@ -165,37 +164,38 @@ pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
     -0.4488135576248169,
     1.221068024635315,
 ];
-/// −log2(1 − v)/v on [0, 1/2], degree 18, max relative error 4.411e-16
-/// (measured in f64 second-order Horner with these coefficients: 4.411e-16 ≈ 2^-51.01).
+/// −log2(1 − v)/v on [0, 1/2], degree 19, max relative error 3.631e-16
+/// (measured in f64 by Estrin's scheme with these coefficients: 3.631e-16 ≈ 2^-51.29).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
-/// error: 2.482e-16 ≈ 2^-51.84.
+/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// error: 4.054e-17 ≈ 2^-54.45.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
-pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 19] = [
-    1.4426950408889638,
-    0.7213475204439722,
-    0.4808983470832642,
-    0.3606737489782627,
-    0.2885395622987411,
-    0.24043255841676353,
-    0.20642920088792555,
-    0.17575647306138953,
-    0.20641086977611037,
-    -0.2006056069833619,
-    2.077234602128515,
-    -8.232364694744202,
-    27.412142799593653,
-    -67.4373003144539,
-    124.61686086618812,
-    -166.06912720044156,
-    152.24515366103725,
-    -85.98818678102232,
-    23.049986141193276,
+pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 20] = [
+    1.4426950408889634,
+    0.721347520444574,
+    0.48089834693882816,
+    0.3606737627301488,
+    0.28853887071564444,
+    0.24045376831096424,
+    0.2059972708981507,
+    0.18192708608598382,
+    0.14223536095202502,
+    0.297702157645976,
+    -0.8601569883091225,
+    5.043023570927289,
+    -18.762535055772428,
+    55.88249424297128,
+    -125.93243734311345,
+    214.0656206883702,
+    -264.6659535764774,
+    226.1290446775267,
+    -119.62797255556185,
+    30.036545077630375,
 ];
 /// −log2(1 − v)/v on [0, 1/2], degree 8, max relative error 2.273e-08
-/// (measured in f64 second-order Horner with these coefficients: 2.273e-08 ≈ 2^-25.39).
+/// (measured in f64 by Estrin's scheme with these coefficients: 2.273e-08 ≈ 2^-25.39).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; second-order Horner without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.273e-08 ≈ 2^-25.39.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F64_FAST: [f64; 9] = [
@@ -214,7 +214,7 @@ pub(crate) const LOG2_DIRECT_F64_FAST: [f64; 9] = [
 mod tests {
     //! Re-checks every table on the same grid the generator measured on
     //! (x_i = a + (b - a)·i/N, N = 100000, rounded to f32 for the f32 tables),
-    //! second-order Horner in the target type (no FMA), against an f64 reference.
+    //! Estrin's scheme in the target type (no FMA), against an f64 reference.
     //!
     //! The f64 references (`exp2`, `atanh`/`sqrt`) are only good to a few ulp
     //! (~2^-52 .. 2^-50 relative), which is irrelevant for the f32 tables and the
@@ -232,18 +232,18 @@ mod tests {
     const Z_MAX: f64 = 0.029437251522859413;
 
     // Max relative errors measured by the generator (also in the doc comments).
-    const EXP2_F32_PRECISE_ERR: f64 = 1.6519887329011862e-7;
-    const EXP2_F32_FAST_ERR: f64 = 3.700560468016721e-6;
-    const EXP2_F64_PRECISE_ERR: f64 = 3.366412298228646e-16;
-    const EXP2_F64_FAST_ERR: f64 = 2.566759071881615e-9;
-    const LOG2_ATANH_F32_PRECISE_ERR: f64 = 9.493200255506683e-8;
+    const EXP2_F32_PRECISE_ERR: f64 = 1.6229931154115003e-7;
+    const EXP2_F32_FAST_ERR: f64 = 3.698357017208237e-6;
+    const EXP2_F64_PRECISE_ERR: f64 = 3.856022408397093e-16;
+    const EXP2_F64_FAST_ERR: f64 = 2.566759131525702e-9;
+    const LOG2_ATANH_F32_PRECISE_ERR: f64 = 9.476261704426356e-8;
     const LOG2_ATANH_F32_FAST_ERR: f64 = 2.2310610534854936e-5;
-    const LOG2_ATANH_F64_PRECISE_ERR: f64 = 3.5328480751971538e-16;
-    const LOG2_ATANH_F64_FAST_ERR: f64 = 6.893351514972763e-10;
-    const LOG2_DIRECT_F32_PRECISE_ERR: f64 = 9.463435810218764e-8;
-    const LOG2_DIRECT_F32_FAST_ERR: f64 = 6.600616537384686e-6;
-    const LOG2_DIRECT_F64_PRECISE_ERR: f64 = 4.411318544621748e-16;
-    const LOG2_DIRECT_F64_FAST_ERR: f64 = 2.2729616190908735e-8;
+    const LOG2_ATANH_F64_PRECISE_ERR: f64 = 4.239644673465996e-16;
+    const LOG2_ATANH_F64_FAST_ERR: f64 = 6.893351615247211e-10;
+    const LOG2_DIRECT_F32_PRECISE_ERR: f64 = 1.5575250890628178e-7;
+    const LOG2_DIRECT_F32_FAST_ERR: f64 = 6.632746480401886e-6;
+    const LOG2_DIRECT_F64_PRECISE_ERR: f64 = 3.6306209906938596e-16;
+    const LOG2_DIRECT_F64_FAST_ERR: f64 = 2.2729616239082288e-8;
 
     fn grid(a: f64, b: f64) -> Vec<f64> {
         (0..=N)
@@ -251,38 +251,42 @@ mod tests {
             .collect()
     }
 
-    /// Second-order Horner, unfused, as the kernels evaluate the tables
+    /// Estrin's scheme, unfused, as the kernels evaluate the tables
     /// (`polynomial` in `pow.rs`).
-    fn horner_f32(c: &[f64], x: f32) -> f32 {
-        let chain = |y: f32, cs: Vec<f64>| {
-            let mut acc = cs[cs.len() - 1] as f32;
-            for &k in cs[..cs.len() - 1].iter().rev() {
-                acc = acc * y + k as f32;
+    fn estrin<T: Copy + core::ops::Mul<Output = T> + core::ops::Add<Output = T>>(
+        c: &[T],
+        x: T,
+    ) -> T {
+        let mut t: Vec<T> = c
+            .chunks(2)
+            .map(|p| if p.len() == 2 { p[1] * x + p[0] } else { p[0] })
+            .collect();
+        let mut power = x * x;
+        while t.len() > 1 {
+            t = t
+                .chunks(2)
+                .map(|p| {
+                    if p.len() == 2 {
+                        p[1] * power + p[0]
+                    } else {
+                        p[0]
+                    }
+                })
+                .collect();
+            if t.len() > 1 {
+                power = power * power;
             }
-            acc
-        };
-        if c.len() < 3 {
-            return chain(x, c.to_vec());
         }
-        let even = chain(x * x, c.iter().copied().step_by(2).collect());
-        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
-        odd * x + even
+        t[0]
+    }
+
+    fn horner_f32(c: &[f64], x: f32) -> f32 {
+        let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
+        estrin(&c, x)
     }
 
     fn horner_f64(c: &[f64], x: f64) -> f64 {
-        let chain = |y: f64, cs: Vec<f64>| {
-            let mut acc = cs[cs.len() - 1];
-            for &k in cs[..cs.len() - 1].iter().rev() {
-                acc = acc * y + k;
-            }
-            acc
-        };
-        if c.len() < 3 {
-            return chain(x, c.to_vec());
-        }
-        let even = chain(x * x, c.iter().copied().step_by(2).collect());
-        let odd = chain(x * x, c.iter().copied().skip(1).step_by(2).collect());
-        odd * x + even
+        estrin(c, x)
     }
 
     fn exp2_ref(r: f64) -> f64 {

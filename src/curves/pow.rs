@@ -43,35 +43,57 @@ impl PowTables {
     }
 }
 
-/// `Σ c_k x^k` for `coefficients` in ascending order, by second-order
-/// Horner: the even and the odd coefficients as two polynomials in `x²`,
-/// each by Horner's rule, then `even + x · odd`. The same operations as
-/// one Horner chain (plus one multiply), in two independent chains of half
-/// the length: the power's latency, which limits the scalar path and the
-/// number of chunks in flight, nearly halves. `scripts/fit_polynomials.py`
-/// measures each table's error evaluated this way.
+/// `Σ c_k x^k` for `c` in ascending order, by Estrin's scheme: pairs
+/// `c_2i + c_2i+1·x`, then pairs of those joined with `x²`, then with `x⁴`,
+/// and so on. The same number of operations as Horner's rule give or take
+/// the powers of `x`, with a dependency chain of `log2(n)` steps instead of
+/// `n`: the power's latency is what limits the scalar path and how many
+/// chunks a core keeps in flight. `scripts/fit_polynomials.py` measures
+/// each table's error evaluated exactly this way.
 #[inline(always)]
-fn polynomial<V: Lanes>(x: V, coefficients: &[f64]) -> V {
-    if coefficients.len() < 3 {
-        return horner(x, coefficients, 0, 1);
+fn polynomial<V: Lanes>(x: V, c: &[f64]) -> V {
+    let n = c.len();
+    assert!(
+        (1..=2 * MAX_PAIRS).contains(&n),
+        "a polynomial has 1 to {} coefficients",
+        2 * MAX_PAIRS
+    );
+    let k = |i: usize| V::splat(V::Real::from_f64(c[i]));
+    // All loops run a number of times fixed by the table's length, so
+    // they unroll and `t` lives in registers.
+    let mut t = [V::splat(V::Real::ZERO); MAX_PAIRS];
+    let mut len = 0;
+    while 2 * len < n {
+        let i = 2 * len;
+        t[len] = if i + 1 < n {
+            k(i + 1).mul_add(x, k(i))
+        } else {
+            k(i)
+        };
+        len += 1;
     }
-    let x2 = x * x;
-    let even = horner(x2, coefficients, 0, 2);
-    let odd = horner(x2, coefficients, 1, 2);
-    odd.mul_add(x, even)
+    let mut power = x * x;
+    while len > 1 {
+        let mut joined = 0;
+        while 2 * joined < len {
+            let j = 2 * joined;
+            t[joined] = if j + 1 < len {
+                t[j + 1].mul_add(power, t[j])
+            } else {
+                t[j]
+            };
+            joined += 1;
+        }
+        len = joined;
+        if len > 1 {
+            power = power * power;
+        }
+    }
+    t[0]
 }
 
-/// `Σ_j c[first + j·step] y^j` by Horner's rule.
-#[inline(always)]
-fn horner<V: Lanes>(y: V, c: &[f64], first: usize, step: usize) -> V {
-    let mut i = first + (c.len() - 1 - first) / step * step;
-    let mut acc = V::splat(V::Real::from_f64(c[i]));
-    while i > first {
-        i -= step;
-        acc = acc.mul_add(y, V::splat(V::Real::from_f64(c[i])));
-    }
-    acc
-}
+/// The longest table [`polynomial`] takes, in pairs of coefficients.
+const MAX_PAIRS: usize = 10;
 
 /// `log2(1 − v)` for `v` in `[0, 1)`; lanes where `1 − v` would be below
 /// `2^EXP2_FLUSH` give about `EXP2_FLUSH` (the caller multiplies by `t > 0`
