@@ -489,6 +489,9 @@ def generate(exp_res, log_res, direct_res, zmax64):
     L.append("//! All arrays are `f64`, in ascending power order; the `F32_*` arrays hold values")
     L.append("//! that are exactly representable in `f32`, so `c as f32` is exact.")
     L.append("")
+    L.append("// Fitted values that happen to round to a named constant (1/ln 2) stay as fitted.")
+    L.append("#![allow(clippy::approx_constant)]")
+    L.append("")
     for name, _, _ in VARIANTS:
         r = exp_res[name]
         L += rust_array("EXP2_" + name, r["coeffs"], doc_for("2^r", "[-0.5, 0.5]", r, ", c_0 = 1 fixed"))

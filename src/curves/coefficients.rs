@@ -20,6 +20,9 @@
 //! All arrays are `f64`, in ascending power order; the `F32_*` arrays hold values
 //! that are exactly representable in `f32`, so `c as f32` is exact.
 
+// Fitted values that happen to round to a named constant (1/ln 2) stay as fitted.
+#![allow(clippy::approx_constant)]
+
 /// 2^r on [-0.5, 0.5], degree 6, max relative error 1.623e-07
 /// (measured in f32 by Estrin's scheme with these coefficients: 1.623e-07 ≈ 2^-22.55).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
