@@ -568,7 +568,13 @@ mod tests {
         while t.len() > 1 {
             t = t
                 .chunks(2)
-                .map(|p| if p.len() == 2 { p[1] * power + p[0] } else { p[0] })
+                .map(|p| {
+                    if p.len() == 2 {
+                        p[1] * power + p[0]
+                    } else {
+                        p[0]
+                    }
+                })
                 .collect();
             if t.len() > 1 {
                 power = power * power;
