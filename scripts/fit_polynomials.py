@@ -29,9 +29,9 @@ when the extrema are level to 1e-12 relative.
 
 The high-precision coefficients are then rounded to the target type (f32 via
 round-to-nearest at 24 bits directly from the mpmath value, f64 at 53 bits),
-and the error is MEASURED by evaluating the rounded polynomial as the
-kernels do, by Estrin's scheme (pairs c[2i] + c[2i+1] x, joined in pairs
-with x^2, x^4, ...; no FMA) in the target type -- f32 rounding per operation is emulated
+and the error is MEASURED by evaluating the rounded polynomial both ways the
+crate does, by Estrin's scheme (the scalar path) and by second-order Horner
+(the vector kernels), without FMA, in the target type, keeping the worse, -- f32 rounding per operation is emulated
 with struct.pack('f') -- on a dense grid of 100 000 intervals (100 001 points
 including both endpoints; for f32 the grid points are themselves rounded to
 f32), against an mpmath reference of the function at the (rounded) input.
@@ -292,10 +292,13 @@ def log2_direct_fit(n):
 # ---------------------------------------------------------------------------
 
 
-# The kernels evaluate every table by Estrin's scheme (`polynomial` in
-# src/curves/pow.rs): pairs c[2i] + c[2i+1] x, then pairs of those joined
-# with x^2, then with x^4, and so on (an odd one out passes up unchanged).
-# These emulate it operation for operation, unfused.
+# The crate evaluates every table two ways (`polynomial` in
+# src/curves/pow.rs): the scalar path by Estrin's scheme (pairs
+# c[2i] + c[2i+1] x, joined in pairs with x^2, then x^4, ...; an odd one out
+# passes up unchanged), the vector kernels by second-order Horner (even and
+# odd coefficients as two Horner chains in x^2, then even + x * odd; plain
+# Horner below three coefficients). These emulate both operation for
+# operation, unfused, and a table's measured error is the worse of the two.
 
 
 def _estrin(c, x, rnd):
@@ -313,12 +316,30 @@ def _estrin(c, x, rnd):
     return t[0]
 
 
+def _horner(c, x, rnd):
+    acc = c[-1]
+    for k in range(len(c) - 2, -1, -1):
+        acc = rnd(rnd(acc * x) + c[k])
+    return acc
+
+
+def _second_order_horner(c, x, rnd):
+    if len(c) < 3:
+        return _horner(c, x, rnd)
+    y = rnd(x * x)
+    return rnd(rnd(_horner(c[1::2], y, rnd) * x) + _horner(c[0::2], y, rnd))
+
+
+def _both(c, x, rnd):
+    return (_estrin(c, x, rnd), _second_order_horner(c, x, rnd))
+
+
 def horner_f64(c, x):
-    return _estrin(c, x, lambda v: v)
+    return _both(c, x, lambda v: v)
 
 
 def horner_f32(c, x):
-    return _estrin(c, x, f32)
+    return _both(c, x, f32)
 
 
 class Grid:
@@ -345,11 +366,11 @@ class Grid:
         h = horner_f32 if single else horner_f64
         worst = 0.0
         for x, hi, lo in zip(self.points, self.ref_hi, self.ref_lo):
-            p = h(coeffs, x)
-            # p - hi is exact (Sterbenz); the lo correction is tiny
-            e = abs(((p - hi) - lo) / hi)
-            if e > worst:
-                worst = e
+            for p in h(coeffs, x):
+                # p - hi is exact (Sterbenz); the lo correction is tiny
+                e = abs(((p - hi) - lo) / hi)
+                if e > worst:
+                    worst = e
         return worst
 
 
@@ -434,9 +455,9 @@ def doc_for(func_desc, interval, r, extra):
     e = r["err"]
     lines = [
         "/// %s on %s, degree %d, max relative error %.3e" % (func_desc, interval, r["degree"], e),
-        "/// (measured in %s by Estrin's scheme with these coefficients: %s)." % (ty, fmt_err(e)),
+        "/// (measured in %s, Estrin and second-order Horner, with these coefficients: %s)." % (ty, fmt_err(e)),
         "/// Method: Remez exchange on relative error (mpmath, %d digits)%s, coefficients" % (mp.dps, extra),
-        "/// rounded to nearest %s; Estrin's scheme without FMA on %d grid points. Unrounded minimax" % (ty, GRID_N + 1),
+        "/// rounded to nearest %s; both evaluation schemes without FMA on %d grid points. Unrounded minimax" % (ty, GRID_N + 1),
         "/// error: %s." % fmt_err(float(r["minimax"])),
     ]
     if not r["met"]:
@@ -472,10 +493,11 @@ def generate(exp_res, log_res, direct_res, zmax64):
     L.append("//!")
     L.append("//! Method: a real Remez exchange on the *relative* error, in 50-digit arithmetic")
     L.append("//! (mpmath), then each coefficient rounded to nearest in the target type. The")
-    L.append("//! reported errors are measured after rounding, evaluating the polynomial as")
-    L.append("//! `polynomial` in `pow.rs` does, by Estrin's scheme (no FMA), in the")
-    L.append("//! target type on a grid of %d points including both endpoints, against a" % (GRID_N + 1))
-    L.append("//! high-precision reference.")
+    L.append("//! reported errors are measured after rounding, evaluating the polynomial both")
+    L.append("//! ways `polynomial` in `pow.rs` does (Estrin's scheme for the scalar path,")
+    L.append("//! second-order Horner for the vector kernels; no FMA) in the target type, on a")
+    L.append("//! grid of %d points including both endpoints, against a high-precision" % (GRID_N + 1))
+    L.append("//! reference; each table's error is the worse of the two.")
     L.append("//!")
     L.append("//! * `EXP2_*`: p(r) = Σ c_k r^k ≈ 2^r on r ∈ [-0.5, 0.5], with c_0 = 1 exactly")
     L.append("//!   (so p(0) = 1 exactly).")
@@ -554,8 +576,7 @@ mod tests {
             .collect()
     }
 
-    /// Estrin's scheme, unfused, as the kernels evaluate the tables
-    /// (`polynomial` in `pow.rs`).
+    /// Estrin's scheme (the scalar path), unfused.
     fn estrin<T: Copy + core::ops::Mul<Output = T> + core::ops::Add<Output = T>>(
         c: &[T],
         x: T,
@@ -583,13 +604,34 @@ mod tests {
         t[0]
     }
 
-    fn horner_f32(c: &[f64], x: f32) -> f32 {
-        let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
-        estrin(&c, x)
+    /// Second-order Horner (the vector kernels), unfused.
+    fn second_order<T: Copy + core::ops::Mul<Output = T> + core::ops::Add<Output = T>>(
+        c: &[T],
+        x: T,
+    ) -> T {
+        let horner = |cs: Vec<T>, y: T| {
+            let mut acc = cs[cs.len() - 1];
+            for &k in cs[..cs.len() - 1].iter().rev() {
+                acc = acc * y + k;
+            }
+            acc
+        };
+        if c.len() < 3 {
+            return horner(c.to_vec(), x);
+        }
+        let even = horner(c.iter().copied().step_by(2).collect(), x * x);
+        let odd = horner(c.iter().copied().skip(1).step_by(2).collect(), x * x);
+        odd * x + even
     }
 
-    fn horner_f64(c: &[f64], x: f64) -> f64 {
-        estrin(c, x)
+    /// Both schemes' values.
+    fn horner_f32(c: &[f64], x: f32) -> [f32; 2] {
+        let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
+        [estrin(&c, x), second_order(&c, x)]
+    }
+
+    fn horner_f64(c: &[f64], x: f64) -> [f64; 2] {
+        [estrin(c, x), second_order(c, x)]
     }
 
     fn exp2_ref(r: f64) -> f64 {
@@ -611,7 +653,10 @@ mod tests {
             .map(|x| {
                 let x = x as f32;
                 let y = f(x as f64);
-                ((horner_f32(c, x) as f64 - y) / y).abs()
+                horner_f32(c, x)
+                    .map(|p| ((p as f64 - y) / y).abs())
+                    .into_iter()
+                    .fold(0.0, f64::max)
             })
             .fold(0.0, f64::max)
     }
@@ -621,7 +666,10 @@ mod tests {
             .into_iter()
             .map(|x| {
                 let y = f(x);
-                ((horner_f64(c, x) - y) / y).abs()
+                horner_f64(c, x)
+                    .map(|p| ((p - y) / y).abs())
+                    .into_iter()
+                    .fold(0.0, f64::max)
             })
             .fold(0.0, f64::max)
     }
@@ -650,8 +698,8 @@ mod tests {
             &EXP2_F64_FAST,
         ] {
             assert_eq!(c[0], 1.0);
-            assert_eq!(horner_f64(c, 0.0), 1.0);
-            assert_eq!(horner_f32(c, 0.0), 1.0);
+            assert_eq!(horner_f64(c, 0.0), [1.0; 2]);
+            assert_eq!(horner_f32(c, 0.0), [1.0; 2]);
         }
         assert_f32_exact(&EXP2_F32_PRECISE);
         assert_f32_exact(&EXP2_F32_FAST);
@@ -748,12 +796,13 @@ mod tests {
                 + (core::f64::consts::SQRT_2 - core::f64::consts::FRAC_1_SQRT_2) * (i as f64)
                     / 1000.0;
             let s = (m - 1.0) / (m + 1.0);
-            let got = s * horner_f64(&LOG2_ATANH_F64_PRECISE, s * s);
             let want = libm::log2(m);
-            assert!(
-                (got - want).abs() <= 1e-15 * want.abs().max(1e-3),
-                "m={m}: {got} vs {want}"
-            );
+            for got in horner_f64(&LOG2_ATANH_F64_PRECISE, s * s).map(|g| s * g) {
+                assert!(
+                    (got - want).abs() <= 1e-15 * want.abs().max(1e-3),
+                    "m={m}: {got} vs {want}"
+                );
+            }
         }
     }
 }
@@ -783,7 +832,7 @@ def main():
         fh.write(text)
 
     print("Method: Remez exchange on relative error (mpmath, %d digits), coefficients rounded to nearest," % mp.dps)
-    print("error measured by Estrin's scheme in the target precision on %d points." % (GRID_N + 1))
+    print("error measured by both evaluation schemes in the target precision on %d points." % (GRID_N + 1))
     print()
     print("%-24s %6s %-26s %-10s %s" % ("variant", "degree", "max rel err (measured)", "target", "met"))
     for prefix, res in (("EXP2", exp_res), ("LOG2_ATANH", log_res), ("LOG2_DIRECT", direct_res)):

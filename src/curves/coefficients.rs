@@ -3,10 +3,11 @@
 //!
 //! Method: a real Remez exchange on the *relative* error, in 50-digit arithmetic
 //! (mpmath), then each coefficient rounded to nearest in the target type. The
-//! reported errors are measured after rounding, evaluating the polynomial as
-//! `polynomial` in `pow.rs` does, by Estrin's scheme (no FMA), in the
-//! target type on a grid of 100001 points including both endpoints, against a
-//! high-precision reference.
+//! reported errors are measured after rounding, evaluating the polynomial both
+//! ways `polynomial` in `pow.rs` does (Estrin's scheme for the scalar path,
+//! second-order Horner for the vector kernels; no FMA) in the target type, on a
+//! grid of 100001 points including both endpoints, against a high-precision
+//! reference; each table's error is the worse of the two.
 //!
 //! * `EXP2_*`: p(r) = Σ c_k r^k ≈ 2^r on r ∈ [-0.5, 0.5], with c_0 = 1 exactly
 //!   (so p(0) = 1 exactly).
@@ -23,26 +24,27 @@
 // Fitted values that happen to round to a named constant (1/ln 2) stay as fitted.
 #![allow(clippy::approx_constant)]
 
-/// 2^r on [-0.5, 0.5], degree 6, max relative error 1.623e-07
-/// (measured in f32 by Estrin's scheme with these coefficients: 1.623e-07 ≈ 2^-22.55).
+/// 2^r on [-0.5, 0.5], degree 7, max relative error 1.654e-07
+/// (measured in f32, Estrin and second-order Horner, with these coefficients: 1.654e-07 ≈ 2^-22.53).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
-/// error: 2.567e-09 ≈ 2^-28.54.
+/// rounded to nearest f32; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
+/// error: 2.311e-10 ≈ 2^-32.01.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
-pub(crate) const EXP2_F32_PRECISE: [f64; 7] = [
+pub(crate) const EXP2_F32_PRECISE: [f64; 8] = [
     1.0,
-    0.6931472420692444,
-    0.24022652208805084,
-    0.055503103882074356,
-    0.009617692790925503,
-    0.0013406643411144614,
-    0.00015594677824992687,
+    0.6931471824645996,
+    0.24022650718688965,
+    0.055504005402326584,
+    0.009618056938052177,
+    0.0013341951416805387,
+    0.00015461367729585618,
+    1.3359826880332548e-5,
 ];
-/// 2^r on [-0.5, 0.5], degree 4, max relative error 3.698e-06
-/// (measured in f32 by Estrin's scheme with these coefficients: 3.698e-06 ≈ 2^-18.04).
+/// 2^r on [-0.5, 0.5], degree 4, max relative error 3.701e-06
+/// (measured in f32, Estrin and second-order Horner, with these coefficients: 3.701e-06 ≈ 2^-18.04).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 3.558e-06 ≈ 2^-18.10.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const EXP2_F32_FAST: [f64; 5] = [
@@ -53,9 +55,9 @@ pub(crate) const EXP2_F32_FAST: [f64; 5] = [
     0.009782912209630013,
 ];
 /// 2^r on [-0.5, 0.5], degree 11, max relative error 3.856e-16
-/// (measured in f64 by Estrin's scheme with these coefficients: 3.856e-16 ≈ 2^-51.20).
+/// (measured in f64, Estrin and second-order Horner, with these coefficients: 3.856e-16 ≈ 2^-51.20).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 1.753e-17 ≈ 2^-55.66.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const EXP2_F64_PRECISE: [f64; 12] = [
@@ -73,9 +75,9 @@ pub(crate) const EXP2_F64_PRECISE: [f64; 12] = [
     4.0780685976338647e-10,
 ];
 /// 2^r on [-0.5, 0.5], degree 6, max relative error 2.567e-09
-/// (measured in f64 by Estrin's scheme with these coefficients: 2.567e-09 ≈ 2^-28.54).
+/// (measured in f64, Estrin and second-order Horner, with these coefficients: 2.567e-09 ≈ 2^-28.54).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), c_0 = 1 fixed, coefficients
-/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.567e-09 ≈ 2^-28.54.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const EXP2_F64_FAST: [f64; 7] = [
@@ -87,10 +89,10 @@ pub(crate) const EXP2_F64_FAST: [f64; 7] = [
     0.0013406643904791612,
     0.00015594677539862382,
 ];
-/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 9.476e-08
-/// (measured in f32 by Estrin's scheme with these coefficients: 9.476e-08 ≈ 2^-23.33).
+/// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 9.493e-08
+/// (measured in f32, Estrin and second-order Horner, with these coefficients: 9.493e-08 ≈ 2^-23.33).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -101,16 +103,16 @@ pub(crate) const LOG2_ATANH_F32_PRECISE: [f64; 4] = [
     0.4317358732223511,
 ];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 1, max relative error 2.231e-05
-/// (measured in f32 by Estrin's scheme with these coefficients: 2.231e-05 ≈ 2^-15.45).
+/// (measured in f32, Estrin and second-order Horner, with these coefficients: 2.231e-05 ≈ 2^-15.45).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.226e-05 ≈ 2^-15.46.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F32_FAST: [f64; 2] = [2.8853259086608887, 0.9791280627250671];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 6, max relative error 4.240e-16
-/// (measured in f64 by Estrin's scheme with these coefficients: 4.240e-16 ≈ 2^-51.07).
+/// (measured in f64, Estrin and second-order Horner, with these coefficients: 4.240e-16 ≈ 2^-51.07).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 1.723e-16 ≈ 2^-52.37.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F64_PRECISE: [f64; 7] = [
@@ -123,9 +125,9 @@ pub(crate) const LOG2_ATANH_F64_PRECISE: [f64; 7] = [
     0.2429289963811819,
 ];
 /// 2·atanh(√z)/(√z·ln 2) on [0, (3-2√2)²], degree 3, max relative error 6.893e-10
-/// (measured in f64 by Estrin's scheme with these coefficients: 6.893e-10 ≈ 2^-30.43).
+/// (measured in f64, Estrin and second-order Horner, with these coefficients: 6.893e-10 ≈ 2^-30.43).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.893e-10 ≈ 2^-30.43.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
@@ -135,9 +137,9 @@ pub(crate) const LOG2_ATANH_F64_FAST: [f64; 4] = [
     0.4317358786281557,
 ];
 /// −log2(1 − v)/v on [0, 1/2], degree 9, max relative error 1.558e-07
-/// (measured in f32 by Estrin's scheme with these coefficients: 1.558e-07 ≈ 2^-22.61).
+/// (measured in f32, Estrin and second-order Horner, with these coefficients: 1.558e-07 ≈ 2^-22.61).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 3.538e-09 ≈ 2^-28.07.
 /// Target 2^-25 is unreachable in f32 (rounding floor, a single f32 rounding costs up to
 /// ~2^-24 relative): smallest degree within 10% of the best achievable error.
@@ -154,9 +156,9 @@ pub(crate) const LOG2_DIRECT_F32_PRECISE: [f64; 10] = [
     2.5617058277130127,
 ];
 /// −log2(1 − v)/v on [0, 1/2], degree 5, max relative error 6.633e-06
-/// (measured in f32 by Estrin's scheme with these coefficients: 6.633e-06 ≈ 2^-17.20).
+/// (measured in f32, Estrin and second-order Horner, with these coefficients: 6.633e-06 ≈ 2^-17.20).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f32; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f32; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 6.491e-06 ≈ 2^-17.23.
 /// Target: max relative error <= 2^-15 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
@@ -168,9 +170,9 @@ pub(crate) const LOG2_DIRECT_F32_FAST: [f64; 6] = [
     1.221068024635315,
 ];
 /// −log2(1 − v)/v on [0, 1/2], degree 19, max relative error 3.631e-16
-/// (measured in f64 by Estrin's scheme with these coefficients: 3.631e-16 ≈ 2^-51.29).
+/// (measured in f64, Estrin and second-order Horner, with these coefficients: 3.631e-16 ≈ 2^-51.29).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 4.054e-17 ≈ 2^-54.45.
 /// Target: max relative error <= 2^-51 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 20] = [
@@ -196,9 +198,9 @@ pub(crate) const LOG2_DIRECT_F64_PRECISE: [f64; 20] = [
     30.036545077630375,
 ];
 /// −log2(1 − v)/v on [0, 1/2], degree 8, max relative error 2.273e-08
-/// (measured in f64 by Estrin's scheme with these coefficients: 2.273e-08 ≈ 2^-25.39).
+/// (measured in f64, Estrin and second-order Horner, with these coefficients: 2.273e-08 ≈ 2^-25.39).
 /// Method: Remez exchange on relative error (mpmath, 50 digits), coefficients
-/// rounded to nearest f64; Estrin's scheme without FMA on 100001 grid points. Unrounded minimax
+/// rounded to nearest f64; both evaluation schemes without FMA on 100001 grid points. Unrounded minimax
 /// error: 2.273e-08 ≈ 2^-25.39.
 /// Target: max relative error <= 2^-25 (smallest degree meeting it).
 pub(crate) const LOG2_DIRECT_F64_FAST: [f64; 9] = [
@@ -235,11 +237,11 @@ mod tests {
     const Z_MAX: f64 = 0.029437251522859413;
 
     // Max relative errors measured by the generator (also in the doc comments).
-    const EXP2_F32_PRECISE_ERR: f64 = 1.6229931154115003e-7;
-    const EXP2_F32_FAST_ERR: f64 = 3.698357017208237e-6;
+    const EXP2_F32_PRECISE_ERR: f64 = 1.6538214171091888e-7;
+    const EXP2_F32_FAST_ERR: f64 = 3.700560468016721e-6;
     const EXP2_F64_PRECISE_ERR: f64 = 3.856022408397093e-16;
     const EXP2_F64_FAST_ERR: f64 = 2.566759131525702e-9;
-    const LOG2_ATANH_F32_PRECISE_ERR: f64 = 9.476261704426356e-8;
+    const LOG2_ATANH_F32_PRECISE_ERR: f64 = 9.493200255506683e-8;
     const LOG2_ATANH_F32_FAST_ERR: f64 = 2.2310610534854936e-5;
     const LOG2_ATANH_F64_PRECISE_ERR: f64 = 4.239644673465996e-16;
     const LOG2_ATANH_F64_FAST_ERR: f64 = 6.893351615247211e-10;
@@ -254,8 +256,7 @@ mod tests {
             .collect()
     }
 
-    /// Estrin's scheme, unfused, as the kernels evaluate the tables
-    /// (`polynomial` in `pow.rs`).
+    /// Estrin's scheme (the scalar path), unfused.
     fn estrin<T: Copy + core::ops::Mul<Output = T> + core::ops::Add<Output = T>>(
         c: &[T],
         x: T,
@@ -283,13 +284,34 @@ mod tests {
         t[0]
     }
 
-    fn horner_f32(c: &[f64], x: f32) -> f32 {
-        let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
-        estrin(&c, x)
+    /// Second-order Horner (the vector kernels), unfused.
+    fn second_order<T: Copy + core::ops::Mul<Output = T> + core::ops::Add<Output = T>>(
+        c: &[T],
+        x: T,
+    ) -> T {
+        let horner = |cs: Vec<T>, y: T| {
+            let mut acc = cs[cs.len() - 1];
+            for &k in cs[..cs.len() - 1].iter().rev() {
+                acc = acc * y + k;
+            }
+            acc
+        };
+        if c.len() < 3 {
+            return horner(c.to_vec(), x);
+        }
+        let even = horner(c.iter().copied().step_by(2).collect(), x * x);
+        let odd = horner(c.iter().copied().skip(1).step_by(2).collect(), x * x);
+        odd * x + even
     }
 
-    fn horner_f64(c: &[f64], x: f64) -> f64 {
-        estrin(c, x)
+    /// Both schemes' values.
+    fn horner_f32(c: &[f64], x: f32) -> [f32; 2] {
+        let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
+        [estrin(&c, x), second_order(&c, x)]
+    }
+
+    fn horner_f64(c: &[f64], x: f64) -> [f64; 2] {
+        [estrin(c, x), second_order(c, x)]
     }
 
     fn exp2_ref(r: f64) -> f64 {
@@ -311,7 +333,10 @@ mod tests {
             .map(|x| {
                 let x = x as f32;
                 let y = f(x as f64);
-                ((horner_f32(c, x) as f64 - y) / y).abs()
+                horner_f32(c, x)
+                    .map(|p| ((p as f64 - y) / y).abs())
+                    .into_iter()
+                    .fold(0.0, f64::max)
             })
             .fold(0.0, f64::max)
     }
@@ -321,7 +346,10 @@ mod tests {
             .into_iter()
             .map(|x| {
                 let y = f(x);
-                ((horner_f64(c, x) - y) / y).abs()
+                horner_f64(c, x)
+                    .map(|p| ((p - y) / y).abs())
+                    .into_iter()
+                    .fold(0.0, f64::max)
             })
             .fold(0.0, f64::max)
     }
@@ -350,8 +378,8 @@ mod tests {
             &EXP2_F64_FAST,
         ] {
             assert_eq!(c[0], 1.0);
-            assert_eq!(horner_f64(c, 0.0), 1.0);
-            assert_eq!(horner_f32(c, 0.0), 1.0);
+            assert_eq!(horner_f64(c, 0.0), [1.0; 2]);
+            assert_eq!(horner_f32(c, 0.0), [1.0; 2]);
         }
         assert_f32_exact(&EXP2_F32_PRECISE);
         assert_f32_exact(&EXP2_F32_FAST);
@@ -448,12 +476,13 @@ mod tests {
                 + (core::f64::consts::SQRT_2 - core::f64::consts::FRAC_1_SQRT_2) * (i as f64)
                     / 1000.0;
             let s = (m - 1.0) / (m + 1.0);
-            let got = s * horner_f64(&LOG2_ATANH_F64_PRECISE, s * s);
             let want = libm::log2(m);
-            assert!(
-                (got - want).abs() <= 1e-15 * want.abs().max(1e-3),
-                "m={m}: {got} vs {want}"
-            );
+            for got in horner_f64(&LOG2_ATANH_F64_PRECISE, s * s).map(|g| s * g) {
+                assert!(
+                    (got - want).abs() <= 1e-15 * want.abs().max(1e-3),
+                    "m={m}: {got} vs {want}"
+                );
+            }
         }
     }
 }

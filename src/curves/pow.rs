@@ -43,15 +43,54 @@ impl PowTables {
     }
 }
 
-/// `Σ c_k x^k` for `c` in ascending order, by Estrin's scheme: pairs
-/// `c_2i + c_2i+1·x`, then pairs of those joined with `x²`, then with `x⁴`,
-/// and so on. The same number of operations as Horner's rule give or take
-/// the powers of `x`, with a dependency chain of `log2(n)` steps instead of
-/// `n`: the power's latency is what limits the scalar path and how many
-/// chunks a core keeps in flight. `scripts/fit_polynomials.py` measures
-/// each table's error evaluated exactly this way.
+/// `Σ c_k x^k` for `c` in ascending order. The scalar path (one lane)
+/// runs [`estrin`], whose short dependency chain is what a lone point's
+/// latency needs; vector kernels run [`second_order_horner`], which
+/// measured faster there (Estrin's extra live values cost the vector
+/// loops more than its shorter chain gains: 1.78 against 1.45 ns/point on
+/// AVX-512 for a 70° falloff at tightness 7.3). The two differ by rounding
+/// only; `scripts/fit_polynomials.py` measures each table both ways and
+/// records the worse.
 #[inline(always)]
 fn polynomial<V: Lanes>(x: V, c: &[f64]) -> V {
+    if V::WIDTH == 1 {
+        estrin(x, c)
+    } else {
+        second_order_horner(x, c)
+    }
+}
+
+/// Second-order Horner: the even and the odd coefficients as two Horner
+/// chains in `x²`, then `even + x · odd` (plain Horner below three
+/// coefficients).
+#[inline(always)]
+fn second_order_horner<V: Lanes>(x: V, c: &[f64]) -> V {
+    if c.len() < 3 {
+        return horner(x, c, 0, 1);
+    }
+    let x2 = x * x;
+    let even = horner(x2, c, 0, 2);
+    let odd = horner(x2, c, 1, 2);
+    odd.mul_add(x, even)
+}
+
+/// `Σ_j c[first + j·step] y^j` by Horner's rule.
+#[inline(always)]
+fn horner<V: Lanes>(y: V, c: &[f64], first: usize, step: usize) -> V {
+    let mut i = first + (c.len() - 1 - first) / step * step;
+    let mut acc = V::splat(V::Real::from_f64(c[i]));
+    while i > first {
+        i -= step;
+        acc = acc.mul_add(y, V::splat(V::Real::from_f64(c[i])));
+    }
+    acc
+}
+
+/// Estrin's scheme: pairs `c_2i + c_2i+1·x`, then pairs of those joined
+/// with `x²`, then with `x⁴`, and so on (an odd one out passes up as it
+/// is): a dependency chain of `log2(n)` steps instead of `n`.
+#[inline(always)]
+fn estrin<V: Lanes>(x: V, c: &[f64]) -> V {
     let n = c.len();
     assert!(
         (1..=2 * MAX_PAIRS).contains(&n),
@@ -92,7 +131,7 @@ fn polynomial<V: Lanes>(x: V, c: &[f64]) -> V {
     t[0]
 }
 
-/// The longest table [`polynomial`] takes, in pairs of coefficients.
+/// The longest table [`estrin`] takes, in pairs of coefficients.
 const MAX_PAIRS: usize = 10;
 
 /// `log2(1 − v)` for `v` in `[0, 1)`; lanes where `1 − v` would be below
