@@ -48,7 +48,11 @@ macro_rules! variant {
                         _mm512_loadu_ps(zs.as_ptr().add(i)),
                     )
                 };
-                let (dx, dy, dz) = (_mm512_sub_ps(x, lx), _mm512_sub_ps(y, ly), _mm512_sub_ps(z, lz));
+                let (dx, dy, dz) = (
+                    _mm512_sub_ps(x, lx),
+                    _mm512_sub_ps(y, ly),
+                    _mm512_sub_ps(z, lz),
+                );
                 let dot = |a: [__m512; 3], b: [__m512; 3]| {
                     _mm512_add_ps(
                         _mm512_add_ps(_mm512_mul_ps(a[0], b[0]), _mm512_mul_ps(a[1], b[1])),
@@ -75,10 +79,17 @@ macro_rules! variant {
                 } else {
                     let dist = if $sqrt { _mm512_sqrt_ps(d2) } else { d2 };
                     let den = _mm512_mul_ps(dist, _mm512_add_ps(dist, k));
-                    let u = if $div { _mm512_div_ps(p2, den) } else { _mm512_mul_ps(p2, den) };
+                    let u = if $div {
+                        _mm512_div_ps(p2, den)
+                    } else {
+                        _mm512_mul_ps(p2, den)
+                    };
                     let t = _mm512_mul_ps(_mm512_sub_ps(u_edge, u), inv_width);
                     let t = _mm512_min_ps(_mm512_max_ps(t, zero), one);
-                    let band = _mm512_mul_ps(_mm512_mul_ps(t, t), _mm512_sub_ps(three, _mm512_add_ps(t, t)));
+                    let band = _mm512_mul_ps(
+                        _mm512_mul_ps(t, t),
+                        _mm512_sub_ps(three, _mm512_add_ps(t, t)),
+                    );
                     _mm512_mask_blend_ps(lit_mask, zero, band)
                 };
                 // SAFETY: i + 16 <= n <= out.len().
@@ -139,6 +150,10 @@ fn main() {
         }
     }
     for (j, (name, _)) in variants.iter().enumerate() {
-        println!("{name:34} {:.3} ns/point ({:.2} of the kernel)", best[j], best[j] / best[0]);
+        println!(
+            "{name:34} {:.3} ns/point ({:.2} of the kernel)",
+            best[j],
+            best[j] / best[0]
+        );
     }
 }
