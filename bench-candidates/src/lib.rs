@@ -152,6 +152,21 @@ pub fn pulp_kernel(
 /// A kernel over SoA points.
 pub type KernelFn = fn(&Consts, &[f32], &[f32], &[f32], &mut [f32]);
 
+/// `n` points on the plane y = 0 under the light, |x|, |z| <= 12.5 (about
+/// half inside the 45° falloff cone: pi·10² / 25² = 0.50), as `[xs, ys, zs]`.
+pub fn plane_points(n: usize) -> [Vec<f32>; 3] {
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 40) as f32 / (1u64 << 24) as f32 * 25.0 - 12.5
+    };
+    let xs: Vec<f32> = (0..n).map(|_| rnd()).collect();
+    let zs: Vec<f32> = (0..n).map(|_| rnd()).collect();
+    [xs, vec![0.0; n], zs]
+}
+
 /// (e) The minimal kernel by hand with `std::arch` AVX-512 intrinsics under
 /// `#[target_feature]`, the mechanism the crate uses, without the crate's
 /// range checks and chunk skipping: isolates the dispatch mechanism from
@@ -167,9 +182,34 @@ pub fn std_arch_avx512() -> Option<KernelFn> {
     None
 }
 
+/// The offsets from `l` of the 16 points from `i` on, for AVX-512 kernels.
+///
+/// # Safety
+/// The CPU must support AVX-512F, and `i + 16` must be at most the length
+/// of each slice.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+pub unsafe fn avx512_offsets(
+    [xs, ys, zs]: [&[f32]; 3],
+    i: usize,
+    [lx, ly, lz]: [std::arch::x86_64::__m512; 3],
+) -> [std::arch::x86_64::__m512; 3] {
+    use std::arch::x86_64::*;
+    debug_assert!(i + 16 <= xs.len().min(ys.len()).min(zs.len()));
+    // SAFETY: the caller guarantees i + 16 <= the length of every slice.
+    unsafe {
+        [
+            _mm512_sub_ps(_mm512_loadu_ps(xs.as_ptr().add(i)), lx),
+            _mm512_sub_ps(_mm512_loadu_ps(ys.as_ptr().add(i)), ly),
+            _mm512_sub_ps(_mm512_loadu_ps(zs.as_ptr().add(i)), lz),
+        ]
+    }
+}
+
 #[cfg(target_arch = "x86_64")]
 mod avx512 {
-    use super::{point, Consts};
+    use super::{avx512_offsets, point, Consts};
     use std::arch::x86_64::*;
 
     #[target_feature(enable = "avx512f")]
@@ -183,19 +223,9 @@ mod avx512 {
         let (two, three) = (s(2.0), s(3.0));
         let mut i = 0;
         while i + 16 <= n {
-            // SAFETY: i + 16 <= n, the length of all four slices.
-            let (x, y, z) = unsafe {
-                (
-                    _mm512_loadu_ps(xs.as_ptr().add(i)),
-                    _mm512_loadu_ps(ys.as_ptr().add(i)),
-                    _mm512_loadu_ps(zs.as_ptr().add(i)),
-                )
-            };
-            let (dx, dy, dz) = (
-                _mm512_sub_ps(x, lx),
-                _mm512_sub_ps(y, ly),
-                _mm512_sub_ps(z, lz),
-            );
+            // SAFETY: i + 16 <= n, the length of all four slices; AVX-512F
+            // is enabled here.
+            let [dx, dy, dz] = unsafe { avx512_offsets([xs, ys, zs], i, [lx, ly, lz]) };
             let k = _mm512_fmadd_ps(dz, az, _mm512_fmadd_ps(dy, ay, _mm512_mul_ps(dx, ax)));
             let dist2 = _mm512_fmadd_ps(dz, dz, _mm512_fmadd_ps(dy, dy, _mm512_mul_ps(dx, dx)));
             let cx = _mm512_fmsub_ps(dy, az, _mm512_mul_ps(dz, ay));

@@ -3,7 +3,7 @@
 //! alike. Usage: `bench-candidates [samples]`.
 
 use bench_candidates::{
-    multiversioned, multiversioned_avx2, plain, pulp_kernel, pulp_kernel_v3, pulp_v3,
+    multiversioned, multiversioned_avx2, plain, plane_points, pulp_kernel, pulp_kernel_v3, pulp_v3,
     std_arch_avx512, Consts,
 };
 use spotlight::glam::Vec3;
@@ -21,18 +21,7 @@ fn main() {
     let (loc, at) = ([0.0f32, 10.0, 0.0], [0.0f32, 0.0, 0.0]);
     let c = Consts::new(loc, at, 30.0, 45.0);
 
-    // Points on the plane y = 0 under the light, |x|,|z| <= 12.5: about
-    // half inside the 45° falloff cone (pi*10^2 / 25^2 = 0.50).
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut rnd = || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 40) as f32 / (1u64 << 24) as f32 * 25.0 - 12.5
-    };
-    let xs: Vec<f32> = (0..N).map(|_| rnd()).collect();
-    let zs: Vec<f32> = (0..N).map(|_| rnd()).collect();
-    let ys = vec![0.0f32; N];
+    let [xs, ys, zs] = plane_points(N);
 
     let arch = pulp::Arch::new();
     let arch_name = match arch {

@@ -5,6 +5,7 @@
 //! variants are interleaved round by round, best of many short samples.
 //! Usage: `cargo run --release --bin t0_costs`.
 
+use bench_candidates::{avx512_offsets, plane_points};
 use std::arch::x86_64::*;
 use std::hint::black_box;
 use std::time::Instant;
@@ -40,19 +41,9 @@ macro_rules! variant {
             let n = out.len().min(xs.len()).min(ys.len()).min(zs.len());
             let mut i = 0;
             while i + 16 <= n {
-                // SAFETY: i + 16 <= n, the length of every slice.
-                let (x, y, z) = unsafe {
-                    (
-                        _mm512_loadu_ps(xs.as_ptr().add(i)),
-                        _mm512_loadu_ps(ys.as_ptr().add(i)),
-                        _mm512_loadu_ps(zs.as_ptr().add(i)),
-                    )
-                };
-                let (dx, dy, dz) = (
-                    _mm512_sub_ps(x, lx),
-                    _mm512_sub_ps(y, ly),
-                    _mm512_sub_ps(z, lz),
-                );
+                // SAFETY: i + 16 <= n, the length of every slice; AVX-512F is
+                // enabled here.
+                let [dx, dy, dz] = unsafe { avx512_offsets([xs, ys, zs], i, [lx, ly, lz]) };
                 let dot = |a: [__m512; 3], b: [__m512; 3]| {
                     _mm512_add_ps(
                         _mm512_add_ps(_mm512_mul_ps(a[0], b[0]), _mm512_mul_ps(a[1], b[1])),
@@ -111,16 +102,7 @@ variant!(no_cross, sqrt: true, div: true, cross: false);
 
 fn main() {
     assert!(is_x86_feature_detected!("avx512f"), "needs AVX-512F");
-    let mut seed = 0x2545_f491_4f6c_dd1du64;
-    let mut rnd = || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 40) as f32 / (1u64 << 24) as f32 * 25.0 - 12.5
-    };
-    let xs: Vec<f32> = (0..N).map(|_| rnd()).collect();
-    let zs: Vec<f32> = (0..N).map(|_| rnd()).collect();
-    let ys = vec![0.0f32; N];
+    let [xs, ys, zs] = plane_points(N);
     let mut out = vec![0.0f32; N];
     let versine = |deg: f64| 1.0 - deg.to_radians().cos();
     let light = Light {
