@@ -47,10 +47,11 @@ impl PowTables {
 /// runs [`estrin`], whose short dependency chain is what a lone point's
 /// latency needs; vector kernels run [`second_order_horner`], which
 /// measured faster there (Estrin's extra live values cost the vector
-/// loops more than its shorter chain gains: 1.78 against 1.45 ns/point on
-/// AVX-512 for a 70° falloff at tightness 7.3). The two differ by rounding
-/// only; `scripts/fit_polynomials.py` measures each table both ways and
-/// records the worse.
+/// loops more than its shorter chain gains: on the random lights of
+/// `cargo bench --bench tradeoff` at tightness 7.3, AVX-512 Precise took
+/// 1.48 ns/point with Estrin everywhere and 1.26 with this split). The
+/// two differ by rounding only; `scripts/fit_polynomials.py` measures each
+/// table both ways and records the worse.
 #[inline(always)]
 fn polynomial<V: Lanes>(x: V, c: &[f64]) -> V {
     if V::WIDTH == 1 {
