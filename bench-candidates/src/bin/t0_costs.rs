@@ -1,7 +1,8 @@
 //! What each part of the tightness-0 spotlight kernel costs on this CPU:
 //! the crate's AVX-512 t = 0 arithmetic written out in `std::arch`, and
 //! the same with the square root, the division or the cross product
-//! replaced by something cheaper (wrong results; timing only). The
+//! replaced by something cheaper (wrong results; timing only), and with
+//! both replaced by refined estimates (right to about 2^-22). The
 //! variants are interleaved round by round, best of many short samples.
 //! Usage: `cargo run --release --bin t0_costs`.
 
@@ -25,9 +26,11 @@ struct Light {
 type Kernel = unsafe fn(Light, &[f32], &[f32], &[f32], &mut [f32]);
 
 /// One variant: `$sqrt` keeps the square root, `$div` the division,
-/// `$cross` the cross product (else `|d|² − k²`).
+/// `$cross` the cross product (else `|d|² − k²`); `$approx` replaces the
+/// square root and the division by `rsqrt14`/`rcp14` estimates with one
+/// Newton step each (about 2^-22 relative: enough for the `Fast` tier).
 macro_rules! variant {
-    ($name:ident, sqrt: $sqrt:expr, div: $div:expr, cross: $cross:expr) => {
+    ($name:ident, sqrt: $sqrt:expr, div: $div:expr, cross: $cross:expr, approx: $approx:expr) => {
         /// # Safety
         /// The CPU must support AVX-512F.
         #[target_feature(enable = "avx512f")]
@@ -68,12 +71,23 @@ macro_rules! variant {
                 let a = if lit_mask == 0 {
                     zero
                 } else {
-                    let dist = if $sqrt { _mm512_sqrt_ps(d2) } else { d2 };
-                    let den = _mm512_mul_ps(dist, _mm512_add_ps(dist, k));
-                    let u = if $div {
-                        _mm512_div_ps(p2, den)
+                    let u = if $approx {
+                        // r ≈ 1/|d|, then u = perp² r² / (1 + k r).
+                        let r0 = _mm512_rsqrt14_ps(d2);
+                        let h = _mm512_mul_ps(_mm512_mul_ps(d2, r0), r0);
+                        let r = _mm512_mul_ps(r0, _mm512_fnmadd_ps(s(0.5), h, s(1.5)));
+                        let q = _mm512_fmadd_ps(k, r, one);
+                        let i0 = _mm512_rcp14_ps(q);
+                        let i = _mm512_fmadd_ps(i0, _mm512_fnmadd_ps(q, i0, one), i0);
+                        _mm512_mul_ps(_mm512_mul_ps(_mm512_mul_ps(p2, r), r), i)
                     } else {
-                        _mm512_mul_ps(p2, den)
+                        let dist = if $sqrt { _mm512_sqrt_ps(d2) } else { d2 };
+                        let den = _mm512_mul_ps(dist, _mm512_add_ps(dist, k));
+                        if $div {
+                            _mm512_div_ps(p2, den)
+                        } else {
+                            _mm512_mul_ps(p2, den)
+                        }
                     };
                     let t = _mm512_mul_ps(_mm512_sub_ps(u_edge, u), inv_width);
                     let t = _mm512_min_ps(_mm512_max_ps(t, zero), one);
@@ -94,11 +108,12 @@ macro_rules! variant {
     };
 }
 
-variant!(full, sqrt: true, div: true, cross: true);
-variant!(no_sqrt, sqrt: false, div: true, cross: true);
-variant!(no_div, sqrt: true, div: false, cross: true);
-variant!(neither, sqrt: false, div: false, cross: true);
-variant!(no_cross, sqrt: true, div: true, cross: false);
+variant!(full, sqrt: true, div: true, cross: true, approx: false);
+variant!(no_sqrt, sqrt: false, div: true, cross: true, approx: false);
+variant!(no_div, sqrt: true, div: false, cross: true, approx: false);
+variant!(neither, sqrt: false, div: false, cross: true, approx: false);
+variant!(no_cross, sqrt: true, div: true, cross: false, approx: false);
+variant!(estimates, sqrt: true, div: true, cross: true, approx: true);
 
 fn main() {
     assert!(is_x86_feature_detected!("avx512f"), "needs AVX-512F");
@@ -112,14 +127,15 @@ fn main() {
         u_edge: versine(45.0) as f32,
         inv_width: (1.0 / (versine(45.0) - versine(30.0))) as f32,
     };
-    let variants: [(&str, Kernel); 5] = [
+    let variants: [(&str, Kernel); 6] = [
         ("the t = 0 kernel", full),
         ("without the square root", no_sqrt),
         ("without the division", no_div),
         ("without either", neither),
         ("|d|² − k² for the cross product", no_cross),
+        ("rsqrt14/rcp14 + Newton for both", estimates),
     ];
-    let mut best = [f64::MAX; 5];
+    let mut best = [f64::MAX; 6];
     for _ in 0..400 {
         for (j, (_, f)) in variants.iter().enumerate() {
             let start = Instant::now();
