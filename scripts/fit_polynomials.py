@@ -334,11 +334,11 @@ def _both(c, x, rnd):
     return (_estrin(c, x, rnd), _second_order_horner(c, x, rnd))
 
 
-def horner_f64(c, x):
+def both_schemes_f64(c, x):
     return _both(c, x, lambda v: v)
 
 
-def horner_f32(c, x):
+def both_schemes_f32(c, x):
     return _both(c, x, f32)
 
 
@@ -363,7 +363,7 @@ class Grid:
             self.ref_lo.append(lo)
 
     def max_rel_err(self, coeffs, single):
-        h = horner_f32 if single else horner_f64
+        h = both_schemes_f32 if single else both_schemes_f64
         worst = 0.0
         for x, hi, lo in zip(self.points, self.ref_hi, self.ref_lo):
             for p in h(coeffs, x):
@@ -625,12 +625,12 @@ mod tests {
     }
 
     /// Both schemes' values.
-    fn horner_f32(c: &[f64], x: f32) -> [f32; 2] {
+    fn both_schemes_f32(c: &[f64], x: f32) -> [f32; 2] {
         let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
         [estrin(&c, x), second_order(&c, x)]
     }
 
-    fn horner_f64(c: &[f64], x: f64) -> [f64; 2] {
+    fn both_schemes_f64(c: &[f64], x: f64) -> [f64; 2] {
         [estrin(c, x), second_order(c, x)]
     }
 
@@ -653,7 +653,7 @@ mod tests {
             .map(|x| {
                 let x = x as f32;
                 let y = f(x as f64);
-                horner_f32(c, x)
+                both_schemes_f32(c, x)
                     .map(|p| ((p as f64 - y) / y).abs())
                     .into_iter()
                     .fold(0.0, f64::max)
@@ -666,7 +666,7 @@ mod tests {
             .into_iter()
             .map(|x| {
                 let y = f(x);
-                horner_f64(c, x)
+                both_schemes_f64(c, x)
                     .map(|p| ((p - y) / y).abs())
                     .into_iter()
                     .fold(0.0, f64::max)
@@ -698,8 +698,8 @@ mod tests {
             &EXP2_F64_FAST,
         ] {
             assert_eq!(c[0], 1.0);
-            assert_eq!(horner_f64(c, 0.0), [1.0; 2]);
-            assert_eq!(horner_f32(c, 0.0), [1.0; 2]);
+            assert_eq!(both_schemes_f64(c, 0.0), [1.0; 2]);
+            assert_eq!(both_schemes_f32(c, 0.0), [1.0; 2]);
         }
         assert_f32_exact(&EXP2_F32_PRECISE);
         assert_f32_exact(&EXP2_F32_FAST);
@@ -797,7 +797,7 @@ mod tests {
                     / 1000.0;
             let s = (m - 1.0) / (m + 1.0);
             let want = libm::log2(m);
-            for got in horner_f64(&LOG2_ATANH_F64_PRECISE, s * s).map(|g| s * g) {
+            for got in both_schemes_f64(&LOG2_ATANH_F64_PRECISE, s * s).map(|g| s * g) {
                 assert!(
                     (got - want).abs() <= 1e-15 * want.abs().max(1e-3),
                     "m={m}: {got} vs {want}"

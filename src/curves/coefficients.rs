@@ -305,12 +305,12 @@ mod tests {
     }
 
     /// Both schemes' values.
-    fn horner_f32(c: &[f64], x: f32) -> [f32; 2] {
+    fn both_schemes_f32(c: &[f64], x: f32) -> [f32; 2] {
         let c: Vec<f32> = c.iter().map(|&k| k as f32).collect();
         [estrin(&c, x), second_order(&c, x)]
     }
 
-    fn horner_f64(c: &[f64], x: f64) -> [f64; 2] {
+    fn both_schemes_f64(c: &[f64], x: f64) -> [f64; 2] {
         [estrin(c, x), second_order(c, x)]
     }
 
@@ -333,7 +333,7 @@ mod tests {
             .map(|x| {
                 let x = x as f32;
                 let y = f(x as f64);
-                horner_f32(c, x)
+                both_schemes_f32(c, x)
                     .map(|p| ((p as f64 - y) / y).abs())
                     .into_iter()
                     .fold(0.0, f64::max)
@@ -346,7 +346,7 @@ mod tests {
             .into_iter()
             .map(|x| {
                 let y = f(x);
-                horner_f64(c, x)
+                both_schemes_f64(c, x)
                     .map(|p| ((p - y) / y).abs())
                     .into_iter()
                     .fold(0.0, f64::max)
@@ -378,8 +378,8 @@ mod tests {
             &EXP2_F64_FAST,
         ] {
             assert_eq!(c[0], 1.0);
-            assert_eq!(horner_f64(c, 0.0), [1.0; 2]);
-            assert_eq!(horner_f32(c, 0.0), [1.0; 2]);
+            assert_eq!(both_schemes_f64(c, 0.0), [1.0; 2]);
+            assert_eq!(both_schemes_f32(c, 0.0), [1.0; 2]);
         }
         assert_f32_exact(&EXP2_F32_PRECISE);
         assert_f32_exact(&EXP2_F32_FAST);
@@ -477,7 +477,7 @@ mod tests {
                     / 1000.0;
             let s = (m - 1.0) / (m + 1.0);
             let want = libm::log2(m);
-            for got in horner_f64(&LOG2_ATANH_F64_PRECISE, s * s).map(|g| s * g) {
+            for got in both_schemes_f64(&LOG2_ATANH_F64_PRECISE, s * s).map(|g| s * g) {
                 assert!(
                     (got - want).abs() <= 1e-15 * want.abs().max(1e-3),
                     "m={m}: {got} vs {want}"
