@@ -225,8 +225,9 @@ pub(crate) const DIRECT_V_MAX: f64 = 0.5;
 #[inline(always)]
 pub(crate) fn pow_one_minus_near<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
     let v = v.min(V::splat(V::Real::from_f64(DIRECT_V_MAX)));
-    let minus_t_v = V::splat(V::Real::ZERO) - t * v;
-    exp2_nonpositive(minus_t_v * polynomial(v, tables.log2_direct), tables)
+    // −t is the same in every chunk, so the loop does not recompute it.
+    let minus_t = V::splat(V::Real::ZERO) - t;
+    exp2_nonpositive(minus_t * v * polynomial(v, tables.log2_direct), tables)
 }
 
 #[cfg(test)]
