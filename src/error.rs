@@ -67,6 +67,28 @@ pub enum Error {
         /// The kernel asked for.
         kernel: Kernel,
     },
+    /// A parameter lies outside the range it must be in (a light set's
+    /// `cutoff`, which must be in `[0, 1)`).
+    OutOfRange {
+        /// The parameter's name.
+        parameter: &'static str,
+        /// Its value.
+        value: f64,
+        /// The range it must be in, as text (`"[0, 1)"`).
+        range: &'static str,
+    },
+    /// A box's `min` corner is above its `max` corner along an axis.
+    InvertedBox {
+        /// The axis: `"x"`, `"y"` or `"z"`.
+        axis: &'static str,
+        /// `min` along that axis.
+        min: f64,
+        /// `max` along that axis.
+        max: f64,
+    },
+    /// A light set is full: it holds `u32::MAX` lights, the most a
+    /// [`LightId`](crate::LightId) can name.
+    TooManyLights,
 }
 
 impl PartialEq for Error {
@@ -121,6 +143,31 @@ impl PartialEq for Error {
                 },
             ) => p == q && e == g && f == h,
             (UnsupportedKernel { kernel: a }, UnsupportedKernel { kernel: b }) => a == b,
+            (
+                OutOfRange {
+                    parameter: p,
+                    value: v,
+                    range: r,
+                },
+                OutOfRange {
+                    parameter: q,
+                    value: w,
+                    range: s,
+                },
+            ) => p == q && same(*v, *w) && r == s,
+            (
+                InvertedBox {
+                    axis: a,
+                    min: m,
+                    max: n,
+                },
+                InvertedBox {
+                    axis: b,
+                    min: o,
+                    max: p,
+                },
+            ) => a == b && same(*m, *o) && same(*n, *p),
+            (TooManyLights, TooManyLights) => true,
             _ => false,
         }
     }
@@ -153,6 +200,15 @@ impl fmt::Display for Error {
             Error::UnsupportedKernel { kernel } => {
                 write!(f, "kernel {kernel:?} is not supported on this CPU")
             }
+            Error::OutOfRange {
+                parameter,
+                value,
+                range,
+            } => write!(f, "{parameter} must be in {range}, got {value}"),
+            Error::InvertedBox { axis, min, max } => {
+                write!(f, "box min.{axis} = {min} is above max.{axis} = {max}")
+            }
+            Error::TooManyLights => write!(f, "the light set is full ({} lights)", u32::MAX),
         }
     }
 }

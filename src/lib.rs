@@ -120,7 +120,11 @@ mod batch;
 mod curves;
 mod error;
 mod lights;
+#[cfg(feature = "rayon")]
+mod parallel;
 mod real;
+#[cfg(feature = "std")]
+mod scene;
 
 pub use accuracy::Accuracy;
 pub use batch::Kernel;
@@ -138,6 +142,8 @@ pub use lights::spot::{
     DEFAULT_TIGHTNESS,
 };
 pub use real::Real;
+#[cfg(feature = "std")]
+pub use scene::{DLight, DLightSet, DReaching, Light, LightId, LightSet, Reaching};
 
 /// The README's code blocks, run as doctests.
 #[cfg(doctest)]

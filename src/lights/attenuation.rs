@@ -264,6 +264,29 @@ macro_rules! light_methods {
                 Ok(())
             }
 
+            /// [`intensity_batch`](Self::intensity_batch) spread over every
+            /// core (feature `rayon`), in blocks of a few thousand points:
+            /// the same values, bit for bit.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] if the four slices differ in
+            /// length; `out` is then untouched.
+            #[cfg(feature = "rayon")]
+            pub fn par_intensity_batch(
+                &self,
+                xs: &[$F],
+                ys: &[$F],
+                zs: &[$F],
+                out: &mut [$F],
+            ) -> Result<(), Error> {
+                crate::error::same_lengths(
+                    xs.len(),
+                    &[("ys", ys.len()), ("zs", zs.len()), ("out", out.len())],
+                )?;
+                crate::parallel::batch(xs, ys, zs, out, |x, y, z, o| self.attenuate(x, y, z, o));
+                Ok(())
+            }
+
             /// [`intensity`](Self::intensity) for each point, written to
             /// `out`. Converts to structure-of-arrays in small blocks on
             /// the stack (no allocation); prefer
@@ -285,6 +308,47 @@ macro_rules! light_methods {
                     |p| p.to_array(),
                     |xs, ys, zs, o| self.intensity_batch(xs, ys, zs, o),
                 )
+            }
+        }
+
+        impl $Light {
+            /// [`intensity_batch`](Self::intensity_batch) without the
+            /// length checks: the slices must have the same length.
+            #[cfg(feature = "std")]
+            pub(crate) fn attenuate(&self, xs: &[$F], ys: &[$F], zs: &[$F], out: &mut [$F]) {
+                crate::batch::kernel::intensity_soa(
+                    self.kernel,
+                    &self.model,
+                    &self.exact,
+                    xs,
+                    ys,
+                    zs,
+                    out,
+                );
+            }
+
+            /// Adds this light's direct light, `color · a · max(0, N·L)`,
+            /// to `acc` (see [`Accumulate`](crate::batch::kernel::Accumulate)).
+            #[cfg(feature = "std")]
+            pub(crate) fn accumulate(
+                &self,
+                color: [$F; 3],
+                a: &[$F],
+                points: [&[$F]; 3],
+                normals: [&[$F]; 3],
+                acc: [&mut [$F]; 3],
+            ) {
+                <$F as crate::batch::BatchReal>::run_on(
+                    self.kernel,
+                    crate::batch::kernel::Accumulate {
+                        towards: self.towards(),
+                        color,
+                        a,
+                        points,
+                        normals,
+                        acc,
+                    },
+                );
             }
         }
 
@@ -468,6 +532,11 @@ macro_rules! axis_light {
             /// (computed in `f64`, then rounded).
             pub fn axis(&self) -> glam::$V {
                 glam::$V::from_array(self.model.axis)
+            }
+            /// The light's model in `f64`, as the robust path has it.
+            #[cfg(feature = "std")]
+            pub(crate) fn exact_model(&self) -> &$Model<f64> {
+                &self.exact
             }
             $(
                 #[doc = concat!("The ", stringify!($param), ", as given: ", $param_doc, ".")]

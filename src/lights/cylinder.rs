@@ -126,6 +126,12 @@ macro_rules! cylinder_light {
             pub fn light_direction(&self, _point: glam::$V) -> glam::$V {
                 -self.axis()
             }
+
+            /// Where the light comes from, for shading: the reversed axis.
+            #[cfg(feature = "std")]
+            pub(crate) fn towards(&self) -> crate::batch::kernel::Towards<$F> {
+                crate::batch::kernel::Towards::Parallel(self.model.axis.map(|c| -c))
+            }
         }
     };
 }

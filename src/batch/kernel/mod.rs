@@ -18,11 +18,15 @@
 
 mod cos;
 mod cylinder;
+mod direct;
 mod fade;
 mod point;
 mod spot;
 
 pub(crate) use cos::{cos_scalar, CosBatch};
+#[cfg(feature = "std")]
+pub(crate) use direct::Accumulate;
+pub(crate) use direct::{direction, Towards};
 
 use core::marker::PhantomData;
 

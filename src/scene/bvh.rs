@@ -1,0 +1,243 @@
+//! The hierarchy over the lights' reaches: a binary tree whose nodes
+//! bound every reach below them by one cone of cones.
+//!
+//! A node holds the box of its lights' apexes `B` (grown by the radius for
+//! cylinders), an axis `w` and half angle `θ` such that every light's
+//! reach lies within `θ` of `w` as seen from some point of `B`, and the
+//! largest range `R`. A point `X` can then only be reached if some
+//! `X − A`, `A` in `B`, lies in the cone `(w, θ)` and within `R`: for a
+//! query box `Q` that is the box `Q − B` (every difference) against one
+//! cone and one ball at the origin, the same tests a single light gets.
+//! Lights of infinite reach are no special case: their cones bound them.
+//!
+//! Spot lights bound their reach by their own axis and half angle;
+//! cylinders by their axis and an angle of their slack, from the apex box
+//! grown by the radius (a cylinder is a ray swept over a disc); point
+//! lights by the whole sphere (`θ = π`). A node's axis is the normalised
+//! sum of its lights' axes, and `θ` the widest angle from it to a light's
+//! axis plus the widest half angle.
+//!
+//! Built top-down, splitting the apexes at the median of their widest
+//! axis, with up to [`LEAF_SIZE`] lights a leaf: `O(N log N)` time and
+//! `2N / LEAF_SIZE` nodes.
+
+use super::bounds::{cone_meets_box, cylinder_meets_box, Aabb};
+use super::reach::{Reach, Shape};
+use std::vec::Vec;
+
+/// The most lights in a leaf.
+const LEAF_SIZE: usize = 4;
+
+/// A node's bounds on every reach below it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Bound {
+    apexes: Aabb,
+    axis: [f64; 3],
+    /// `θ`; `π` or more means every direction.
+    half_angle: f64,
+    cos: f64,
+    sin: f64,
+    range: f64,
+}
+
+impl Bound {
+    /// The bound of one light's reach.
+    fn of(r: &Reach) -> Bound {
+        let (apexes, half_angle, range) = match r.shape {
+            Shape::Cone { half_angle, .. } => (Aabb::point(r.apex), half_angle, r.range),
+            // A ray swept over a disc of the radius, with room for the
+            // axis's rounding (see `Reach::slack`).
+            Shape::Cylinder { radius } => (
+                Aabb::point(r.apex).grown(radius),
+                2.0 * r.slack,
+                r.range * (1.0 + r.slack),
+            ),
+            Shape::Sphere => (Aabb::point(r.apex), core::f64::consts::PI, r.range),
+        };
+        Bound::new(apexes, r.axis, half_angle, range)
+    }
+
+    fn new(apexes: Aabb, axis: [f64; 3], half_angle: f64, range: f64) -> Bound {
+        let half_angle = half_angle.min(core::f64::consts::PI);
+        Bound {
+            apexes,
+            axis,
+            half_angle,
+            cos: libm::cos(half_angle),
+            sin: libm::sin(half_angle),
+            range,
+        }
+    }
+
+    /// The bound of several lights' bounds.
+    fn merge(bounds: &[Bound]) -> Bound {
+        let mut apexes = bounds[0].apexes;
+        let mut sum = [0.0; 3];
+        let mut range: f64 = 0.0;
+        let mut widest: f64 = 0.0;
+        for b in bounds {
+            apexes = apexes.union(&b.apexes);
+            range = range.max(b.range);
+            widest = widest.max(b.half_angle);
+            for (s, a) in sum.iter_mut().zip(b.axis) {
+                *s += a;
+            }
+        }
+        let len = libm::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+        let (axis, spread) = if widest >= core::f64::consts::PI || len < 1e-6 {
+            ([0.0, 0.0, 1.0], core::f64::consts::PI)
+        } else {
+            let axis = sum.map(|c| c / len);
+            let spread = bounds
+                .iter()
+                .map(|b| {
+                    let c = b.axis[0] * axis[0] + b.axis[1] * axis[1] + b.axis[2] * axis[2];
+                    // acos rounds; a little more angle keeps it a bound.
+                    libm::acos(c.clamp(-1.0, 1.0)) + 1e-12
+                })
+                .fold(0.0, f64::max);
+            (axis, spread)
+        };
+        Bound::new(apexes, axis, spread + widest, range)
+    }
+
+    /// Whether anything below may reach the query box `q`.
+    fn may_reach(&self, q: &Aabb) -> bool {
+        let d = q.minus(&self.apexes);
+        if d.distance_to_origin() > self.range {
+            return false;
+        }
+        self.half_angle >= core::f64::consts::PI
+            || cone_meets_box(self.axis, self.cos, self.sin, &d)
+    }
+}
+
+/// Whether one light's reach may meet the query box `q`: its own shape
+/// and range, tested exactly where the stand-ins allow.
+pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
+    let d = q.relative_to(r.apex);
+    match r.shape {
+        Shape::Cone { cos, sin, .. } => {
+            d.distance_to_origin() <= r.range && cone_meets_box(r.axis, cos, sin, &d)
+        }
+        Shape::Cylinder { radius } => {
+            // The axis's rounding moves a point at distance |d| by about
+            // |d| units in the last place: slack that grows with it.
+            let far = d.farthest_from_origin();
+            let slack = r.slack * (radius + far);
+            cylinder_meets_box(r.axis, radius + slack, -slack, r.range + slack, &d)
+        }
+        Shape::Sphere => d.distance_to_origin() <= r.range,
+    }
+}
+
+/// A node: a leaf's lights are `order[first..first + count]`; an inner
+/// node's children are the next node and node `first`.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    bound: Bound,
+    first: u32,
+    count: u32,
+}
+
+/// The hierarchy, built once for a set of reaches.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Bvh {
+    nodes: Vec<Node>,
+    /// Light indices in leaf order.
+    order: Vec<u32>,
+}
+
+impl Bvh {
+    /// Builds the hierarchy over `reaches` (indexed by light).
+    pub(crate) fn build(reaches: &[Reach]) -> Bvh {
+        let mut bvh = Bvh {
+            nodes: Vec::with_capacity(2 * reaches.len() / LEAF_SIZE + 1),
+            order: (0..reaches.len() as u32).collect(),
+        };
+        if reaches.is_empty() {
+            return bvh;
+        }
+        let bounds: Vec<Bound> = reaches.iter().map(Bound::of).collect();
+        let mut order = core::mem::take(&mut bvh.order);
+        bvh.split(&bounds, &mut order, 0);
+        bvh.order = order;
+        bvh
+    }
+
+    /// Adds the subtree over `ids` (which start at `order[offset]`).
+    fn split(&mut self, bounds: &[Bound], ids: &mut [u32], offset: usize) {
+        let mine: Vec<Bound> = ids.iter().map(|&i| bounds[i as usize]).collect();
+        let bound = Bound::merge(&mine);
+        let at = self.nodes.len();
+        self.nodes.push(Node {
+            bound,
+            first: offset as u32,
+            count: ids.len() as u32,
+        });
+        if ids.len() <= LEAF_SIZE {
+            return;
+        }
+        // Split at the median apex along the widest axis of the apex
+        // centres.
+        let centre = |i: u32| bounds[i as usize].apexes.center();
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for &i in ids.iter() {
+            let c = centre(i);
+            for a in 0..3 {
+                lo[a] = lo[a].min(c[a]);
+                hi[a] = hi[a].max(c[a]);
+            }
+        }
+        let axis = (0..3)
+            .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+            .unwrap_or(0);
+        let mid = ids.len() / 2;
+        ids.select_nth_unstable_by(mid, |&a, &b| centre(a)[axis].total_cmp(&centre(b)[axis]));
+        let (left, right) = ids.split_at_mut(mid);
+        self.split(bounds, left, offset);
+        let right_at = self.nodes.len() as u32;
+        self.split(bounds, right, offset + mid);
+        self.nodes[at].first = right_at;
+        self.nodes[at].count = 0;
+    }
+
+    /// Appends to `out` the index of every light whose reach may meet
+    /// `q`, in no particular order.
+    pub(crate) fn query(&self, reaches: &[Reach], q: &Aabb, out: &mut Vec<u32>) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let at = stack[top];
+            let node = &self.nodes[at as usize];
+            if !node.bound.may_reach(q) {
+                continue;
+            }
+            if node.count > 0 {
+                let first = node.first as usize;
+                for &i in &self.order[first..first + node.count as usize] {
+                    if reach_meets_box(&reaches[i as usize], q) {
+                        out.push(i);
+                    }
+                }
+            } else {
+                // The depth is at most log2 of the light count (median
+                // splits), far under the stack's 64.
+                stack[top] = node.first;
+                stack[top + 1] = at + 1;
+                top += 2;
+            }
+        }
+    }
+
+    /// Bytes the hierarchy holds.
+    pub(crate) fn memory(&self) -> usize {
+        self.nodes.capacity() * core::mem::size_of::<Node>()
+            + self.order.capacity() * core::mem::size_of::<u32>()
+    }
+}

@@ -1,0 +1,279 @@
+//! Scenes: many lights, culled with a stated error bound, shaded tile by
+//! tile on the batch kernels.
+//!
+//! A [`LightSet`] holds lights and their colours. For each light it works
+//! out, once, the region it *reaches*: where its attenuation can be at
+//! least the set's cutoff (more than 0 for a cutoff of 0), from the
+//! light's own parameters (`reach.rs` gives each bound). A hierarchy over
+//! those regions (`bvh.rs`) answers "which lights can reach this box" in
+//! about the time it takes to list them; points are shaded in tiles of
+//! consecutive points, each culled by its box, then lit by each reaching
+//! light's batch kernel.
+//!
+//! The layers: `reach` (what a light reaches), `bounds` (boxes against
+//! cones, cylinders and spheres), `bvh` (the hierarchy), `light` (the
+//! light enums), `set` (the sets and the tile loop).
+#![forbid(unsafe_code)]
+
+mod bounds;
+mod bvh;
+mod light;
+mod reach;
+mod set;
+
+pub use light::{DLight, Light};
+use set::Core;
+pub use set::LightId;
+
+use crate::error::Error;
+
+/// Generates a light set type and its visitor item for one float width.
+macro_rules! light_set {
+    (
+        $(#[$meta:meta])*
+        $Set:ident, $Reaching:ident, $Light:ident, $F:ident, $V:ident
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Debug)]
+        pub struct $Set {
+            core: Core<$Light>,
+        }
+
+        /// A light that reaches a tile, as a set's `visit_tile` hands it
+        /// over.
+        #[derive(Clone, Copy, Debug)]
+        pub struct $Reaching<'a> {
+            /// The light's id in its set.
+            pub id: LightId,
+            /// The light.
+            pub light: &'a $Light,
+            /// Its colour, as pushed.
+            pub color: glam::$V,
+            /// Its attenuation at each point of the tile, in order.
+            pub attenuation: &'a [$F],
+        }
+
+        impl Default for $Set {
+            fn default() -> Self {
+                Self::new()
+            }
+        }
+
+        impl $Set {
+            /// An empty set with a cutoff of 0: lights are skipped only
+            /// where they are exactly 0.
+            pub fn new() -> Self {
+                $Set {
+                    core: Core::with_cutoff(0.0).expect("0 is a valid cutoff"),
+                }
+            }
+
+            /// An empty set that skips a light wherever its attenuation is
+            /// below `cutoff` (1/1024, say, for 8-bit output): this is what
+            /// gives a fade or a tightness a finite reach.
+            ///
+            /// # Errors
+            /// [`Error::NonFinite`], [`Error::Negative`] or
+            /// [`Error::OutOfRange`] naming `cutoff` unless it is finite and
+            /// in `[0, 1)`.
+            pub fn with_cutoff(cutoff: $F) -> Result<Self, Error> {
+                Ok($Set {
+                    core: Core::with_cutoff(crate::real::Real::to_f64(cutoff))?,
+                })
+            }
+
+            /// The cutoff.
+            pub fn cutoff(&self) -> $F {
+                <$F as crate::real::Real>::from_f64(self.core.cutoff())
+            }
+
+            /// Adds a light with its colour (an RGB multiplier of its
+            /// attenuation) and returns its id; ids are handed out in push
+            /// order. Works out the light's reach now; the hierarchy is
+            /// rebuilt on the next query.
+            ///
+            /// # Errors
+            /// [`Error::NonFinite`] or [`Error::Negative`] naming the
+            /// colour component (`"color.g"`, ...), [`Error::TooManyLights`]
+            /// past `u32::MAX − 1` lights; the set is then unchanged.
+            pub fn push(&mut self, light: impl Into<$Light>, color: glam::$V) -> Result<LightId, Error> {
+                self.core.push(light.into(), color.to_array())
+            }
+
+            /// How many lights the set holds.
+            pub fn len(&self) -> usize {
+                self.core.len()
+            }
+
+            /// Whether the set holds no light.
+            pub fn is_empty(&self) -> bool {
+                self.core.len() == 0
+            }
+
+            /// The light with this id, if the set has it.
+            pub fn get(&self, id: LightId) -> Option<&$Light> {
+                self.core.get(id)
+            }
+
+            /// The colour of the light with this id, if the set has it.
+            pub fn color(&self, id: LightId) -> Option<glam::$V> {
+                self.core.color(id).map(glam::$V::from_array)
+            }
+
+            /// The bytes the set holds: its lights, colours, reaches and
+            /// hierarchy (which this builds, if a push made it stale).
+            pub fn memory_bytes(&self) -> usize {
+                self.core.memory()
+            }
+
+            /// The ids, in push order, of every light that can reach at
+            /// least the cutoff (more than 0 for a cutoff of 0) somewhere
+            /// in the closed box `min..=max`. Conservative: it may list a
+            /// light that turns out darker than that everywhere in the
+            /// box, never leave out one that is not.
+            ///
+            /// # Errors
+            /// [`Error::NonFinite`] for a non-finite corner coordinate
+            /// (`"min.x"`, ...), [`Error::InvertedBox`] if `min > max` along
+            /// an axis.
+            pub fn lights_in_box(&self, min: glam::$V, max: glam::$V) -> Result<impl Iterator<Item = LightId> + '_, Error> {
+                Ok(self.core.lights_in_box(min.to_array(), max.to_array())?.into_iter())
+            }
+
+            /// The unshadowed direct light at each point:
+            /// `out[i] = Σ color · (A(points[i]) · max(0, N·L))` over the
+            /// set, with `N = normals[i]` and `L` the light's own
+            /// `light_direction`, summed in push order. Points are shaded
+            /// in tiles of consecutive points, each culled by its box and
+            /// lit by each reaching light's batch kernel, so points near
+            /// each other in the slice should be near each other in space.
+            ///
+            /// A light is skipped only where its attenuation is below the
+            /// cutoff, so `out` differs from the sum over every light by
+            /// at most `Σ |color| · cutoff` over the skipped lights; with a
+            /// cutoff of 0 it is that sum, bit for bit. Non-finite points
+            /// get 0, and so does every term that would be NaN.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] naming `normals` or `out` if the
+            /// slices differ in length; `out` is then untouched.
+            pub fn shade_points(&self, points: &[glam::$V], normals: &[glam::$V], out: &mut [glam::$V]) -> Result<(), Error> {
+                Core::<$Light>::check_shading(points.len(), normals.len(), out.len())?;
+                self.core.shade(points, normals, out);
+                Ok(())
+            }
+
+            /// [`shade_points`](Self::shade_points) spread over every core
+            /// (feature `rayon`), with the same result bit for bit.
+            ///
+            /// # Errors
+            /// As [`shade_points`](Self::shade_points).
+            #[cfg(feature = "rayon")]
+            pub fn par_shade_points(&self, points: &[glam::$V], normals: &[glam::$V], out: &mut [glam::$V]) -> Result<(), Error> {
+                Core::<$Light>::check_shading(points.len(), normals.len(), out.len())?;
+                self.core.par_shade(points, normals, out);
+                Ok(())
+            }
+
+            /// Calls `visit` once for each light that reaches the tile
+            /// `points` (its attenuation is at least the cutoff at one of
+            /// them at least, more than 0 for a cutoff of 0), in push
+            /// order, with its attenuation at every point of the tile: the
+            /// loop of a renderer that traces a shadow ray per light. The
+            /// tile is culled by its box, so pass points that lie near
+            /// each other (a screen tile, a bucket); non-finite points get
+            /// attenuation 0.
+            pub fn visit_tile(&self, points: &[glam::$V], mut visit: impl FnMut($Reaching<'_>)) {
+                self.core.visit(points, |id, light, color, attenuation| {
+                    visit($Reaching {
+                        id,
+                        light,
+                        color: glam::$V::from_array(color),
+                        attenuation,
+                    })
+                });
+            }
+        }
+    };
+}
+
+light_set! {
+    /// The lights of a scene (`f32`, [`glam::Vec3`]), culled by where each
+    /// one reaches, shaded tile by tile.
+    ///
+    /// ```
+    /// use spotlight::{glam::Vec3, CylinderLight, LightSet, SpotLight};
+    /// let mut set = LightSet::with_cutoff(1.0 / 1024.0)?;
+    /// // A spot over the origin, a cylinder far away.
+    /// set.push(SpotLight::new(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, 20.0, 30.0, 0.0)?, Vec3::ONE)?;
+    /// set.push(CylinderLight::new(Vec3::new(50.0, 0.0, 10.0), Vec3::new(50.0, 0.0, 0.0), 1.0, 2.0, 0.0)?, Vec3::X)?;
+    ///
+    /// // Only the spot reaches a box round the origin.
+    /// let ids: Vec<_> = set.lights_in_box(Vec3::splat(-1.0), Vec3::splat(1.0))?.collect();
+    /// assert_eq!(ids.len(), 1);
+    ///
+    /// // The direct light on the floor.
+    /// let points = [Vec3::ZERO, Vec3::new(50.0, 0.0, 0.0), Vec3::new(20.0, 0.0, 0.0)];
+    /// let mut out = [Vec3::ZERO; 3];
+    /// set.shade_points(&points, &[Vec3::Z; 3], &mut out)?;
+    /// assert_eq!(out[0], Vec3::ONE); // on the spot's axis
+    /// assert_eq!(out[1], Vec3::X); // under the cylinder
+    /// assert_eq!(out[2], Vec3::ZERO); // lit by neither
+    /// # Ok::<(), spotlight::Error>(())
+    /// ```
+    ///
+    /// A renderer that traces a shadow ray per light takes the lights tile
+    /// by tile instead, with their attenuations:
+    ///
+    /// ```
+    /// use spotlight::{glam::Vec3, Attenuation, LightSet, PointLight, SpotLight};
+    /// # let mut set = LightSet::new();
+    /// # set.push(SpotLight::new(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, 20.0, 30.0, 0.0)?, Vec3::ONE)?;
+    /// # set.push(PointLight::new(Vec3::new(3.0, 0.0, 4.0))?, Vec3::splat(0.5))?;
+    /// # let occluded = |_from: Vec3, _towards: Vec3| false;
+    /// let tile = [Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)];
+    /// let normals = [Vec3::Z; 3];
+    /// let mut color = [Vec3::ZERO; 3];
+    /// set.visit_tile(&tile, |reaching| {
+    ///     for (i, &a) in reaching.attenuation.iter().enumerate() {
+    ///         if a == 0.0 {
+    ///             continue;
+    ///         }
+    ///         let l = reaching.light.light_direction(tile[i]);
+    ///         let n_dot_l = normals[i].dot(l);
+    ///         if n_dot_l > 0.0 && !occluded(tile[i], l) {
+    ///             color[i] += reaching.color * (a * n_dot_l);
+    ///         }
+    ///     }
+    /// });
+    /// # let mut shaded = [Vec3::ZERO; 3];
+    /// # set.shade_points(&tile, &normals, &mut shaded)?;
+    /// # assert_eq!(color, shaded);
+    /// # Ok::<(), spotlight::Error>(())
+    /// ```
+    ///
+    /// # Cost
+    ///
+    /// `push` works out the light's reach (a bisection for the cone's
+    /// edge when there is a cutoff); the first query after a push builds
+    /// the hierarchy, `O(N log N)`. [`memory_bytes`](Self::memory_bytes)
+    /// says what the set holds. `LightSet` is `Send + Sync`, and its
+    /// queries take `&self`.
+    LightSet, Reaching, Light, f32, Vec3
+}
+
+light_set! {
+    /// The lights of a scene in `f64` ([`glam::DVec3`]): the twin of
+    /// [`LightSet`], with the same methods.
+    ///
+    /// ```
+    /// use spotlight::{glam::DVec3, DLightSet, DPointLight};
+    /// let mut set = DLightSet::with_cutoff(1.0 / 1024.0)?;
+    /// // Fade power 2 at distance 1: below 1/1024 from about 45 away.
+    /// set.push(DPointLight::builder(DVec3::ZERO).fade(1.0, 2.0).build()?, DVec3::ONE)?;
+    /// assert_eq!(set.lights_in_box(DVec3::splat(40.0), DVec3::splat(41.0))?.count(), 0);
+    /// assert_eq!(set.lights_in_box(DVec3::splat(10.0), DVec3::splat(11.0))?.count(), 1);
+    /// # Ok::<(), spotlight::Error>(())
+    /// ```
+    DLightSet, DReaching, DLight, f64, DVec3
+}
