@@ -114,9 +114,10 @@ macro_rules! point_light {
             }
 
             /// The unit vector from `point` towards the light's location,
-            /// for shading: `(location − point) / |location − point|`, each
-            /// step rounded once in the light's float type (about three
-            /// units in the last place per component), in `f64` for points
+            /// for shading: `(location − point) · (1 / |location − point|)`,
+            /// each step rounded once in the light's float type (about
+            /// three and a half units in the last place per component), in
+            /// `f64` for points
             /// extremely near or far; the zero vector at the location and
             /// for non-finite points. The same, bit for bit, as what
             /// [`LightSet::shade_points`](crate::LightSet::shade_points)

@@ -28,6 +28,11 @@ pub const DEFAULT_TIGHTNESS: f64 = 0.0;
 /// few-ulp rounding of the test, so a skipped chunk is truly dark.
 const EARLY_OUT_MARGIN: f64 = 1.0 / 1024.0;
 
+/// How many epsilons of the float type the cosine-form first look at a
+/// chunk leaves in hand (see `SpotModel::lit_cos2`): the rounding of `k²`,
+/// `|d|²` and `|d × a|²` takes a few each.
+const COS_TEST_MARGIN: f64 = 64.0;
+
 /// Everything the kernels need of a spotlight, in `F`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct SpotModel<F> {
@@ -38,6 +43,12 @@ pub(crate) struct SpotModel<F> {
     /// widest lit angle, widened by [`EARLY_OUT_MARGIN`]; 2 (always true)
     /// when the light reaches 90°.
     pub(crate) lit_sin2: F,
+    /// A chunk can be skipped at once where every lane has
+    /// `k² < lit_cos2 · |d|²` (or `k <= 0`): `1 − lit_sin2`, lowered by
+    /// [`COS_TEST_MARGIN`] units of the float type's epsilon. `k²/|d|²`
+    /// and `|d × a|²/|d|²` each carry a few epsilons of absolute error,
+    /// so every lane the exact `lit_sin2` test can light passes this one.
+    pub(crate) lit_cos2: F,
     pub(crate) profile: Profile<F>,
     pub(crate) fast: bool,
     pub(crate) fade: FadeModel<F>,
@@ -66,10 +77,13 @@ impl<F: KernelReal> SpotModel<F> {
             Some(angle) => sin_squared_deg(angle) * (1.0 + EARLY_OUT_MARGIN),
             None => 2.0,
         };
+        let epsilon = libm::ldexp(1.0, -(F::MANTISSA_BITS as i32));
+        let lit_cos2 = (1.0 - lit_sin2) - COS_TEST_MARGIN * epsilon;
         SpotModel {
             location: p.location.map(F::from_f64),
             axis: p.axis.map(F::from_f64),
             lit_sin2: F::from_f64(lit_sin2),
+            lit_cos2: F::from_f64(lit_cos2),
             profile,
             fast: p.fast,
             fade: FadeModel::new(&p.fade),
@@ -99,9 +113,10 @@ macro_rules! spot_light {
 
         impl $Light {
             /// The unit vector from `point` towards the light's location,
-            /// for shading: `(location − point) / |location − point|`, each
-            /// step rounded once in the light's float type (about three
-            /// units in the last place per component), in `f64` for points
+            /// for shading: `(location − point) · (1 / |location − point|)`,
+            /// each step rounded once in the light's float type (about
+            /// three and a half units in the last place per component), in
+            /// `f64` for points
             /// extremely near or far; the zero vector at the location and
             /// for non-finite points. The same, bit for bit, as what
             /// [`LightSet::shade_points`](crate::LightSet::shade_points)

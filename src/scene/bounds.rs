@@ -2,9 +2,8 @@
 //! `f64`. "Conservative" means a test may keep a box that misses the
 //! region by a little, and never drops one that meets it.
 //!
-//! Cones are tested with two exact-for-their-stand-in tests: the box's
-//! bounding sphere against the cone (Eberly's angle test), and separating
-//! planes through the apex. For an acute cone `{d : w·d >= cos α · |d|}`
+//! Cones are tested with separating planes through the apex. For an
+//! acute cone `{d : w·d >= cos α · |d|}`
 //! and any `u` with `|u| <= 1`, `|d| >= u·d`, so every point of the cone
 //! has `(w − cos α · u)·d >= 0`: if the whole box has `(w − cos α · u)·d < 0`
 //! it misses the cone. The bound is exact for `u` the direction to the
@@ -79,19 +78,16 @@ impl Aabb {
         [0, 1, 2].map(|i| 0.5 * self.min[i] + 0.5 * self.max[i])
     }
 
-    fn half_extent(&self) -> [f64; 3] {
-        [0, 1, 2].map(|i| 0.5 * self.max[i] - 0.5 * self.min[i])
-    }
-
     /// Whether the box holds the origin.
     fn holds_origin(&self) -> bool {
         (0..3).all(|i| self.min[i] <= 0.0 && 0.0 <= self.max[i])
     }
 
-    /// The distance from the origin to the nearest point of the box.
-    pub(crate) fn distance_to_origin(&self) -> f64 {
+    /// The squared distance from the origin to the nearest point of the
+    /// box.
+    pub(crate) fn distance2_to_origin(&self) -> f64 {
         let gap = [0, 1, 2].map(|i| (self.min[i]).max(-self.max[i]).max(0.0));
-        norm(gap)
+        dot(gap, gap)
     }
 
     /// The distance from the origin to the farthest point of the box.
@@ -126,9 +122,20 @@ impl Aabb {
 }
 
 /// Whether the closed cone `{d : angle(d, w) <= α}` (apex at the origin,
-/// unit axis `w`, half angle `α` in `[0, π]` with its cosine and sine) may
-/// meet the box `b` (coordinates relative to the apex). Conservative.
-pub(crate) fn cone_meets_box(w: [f64; 3], cos: f64, sin: f64, b: &Aabb) -> bool {
+/// unit axis `w`, half angle `α` in `[0, π]` given by its cosine) may meet
+/// the box `b` (coordinates relative to the apex). Conservative.
+pub(crate) fn cone_meets_box(w: [f64; 3], cos: f64, b: &Aabb) -> bool {
+    cone_test(w, cos, b, true)
+}
+
+/// [`cone_meets_box`] with one separating plane instead of two: about
+/// half the work, for the hierarchy's inner nodes, where a box kept in
+/// error only costs a visit further down.
+pub(crate) fn cone_may_meet_box(w: [f64; 3], cos: f64, b: &Aabb) -> bool {
+    cone_test(w, cos, b, false)
+}
+
+fn cone_test(w: [f64; 3], cos: f64, b: &Aabb, both_planes: bool) -> bool {
     if b.holds_origin() {
         return true;
     }
@@ -137,22 +144,16 @@ pub(crate) fn cone_meets_box(w: [f64; 3], cos: f64, sin: f64, b: &Aabb) -> bool 
         // −w, which holds the box iff it holds every corner.
         return b.corners().any(|c| dot(w, c) >= cos * norm(c));
     }
-    // The bounding sphere, by the exact sphere–cone test: the sphere
-    // meets the cone iff the angle to its centre is at most α + asin(r/|c|).
-    let c = b.center();
-    let r = norm(b.half_extent());
-    let dist2 = dot(c, c);
-    if dist2 > r * r && dot(w, c) < cos * libm::sqrt(dist2 - r * r) - sin * r {
-        return false;
-    }
     // Separating planes through the apex, normal w − cos α · u, for u
-    // towards the box's centre and towards its point nearest the axis.
+    // towards the box's point nearest the axis and towards its centre;
+    // each normal is scaled by |q| > 0 (the box does not hold the apex),
+    // which keeps its side and saves the division.
+    let c = b.center();
     let nearest_to_axis = b.clamp(w.map(|x| x * dot(w, c).max(0.0)));
-    for u in [normalize(c), normalize(nearest_to_axis)]
-        .into_iter()
-        .flatten()
-    {
-        let n = [0, 1, 2].map(|i| w[i] - cos * u[i]);
+    let planes = if both_planes { 2 } else { 1 };
+    for q in [nearest_to_axis, c].into_iter().take(planes) {
+        let len = norm(q);
+        let n = [0, 1, 2].map(|i| w[i] * len - cos * q[i]);
         if b.support(n) < 0.0 {
             return false;
         }
@@ -200,24 +201,21 @@ mod tests {
     fn cone_keeps_boxes_it_touches_and_drops_far_ones() {
         let w = [0.0, 0.0, 1.0];
         let a = 30f64.to_radians();
-        let (c, s) = (a.cos(), a.sin());
+        let c = a.cos();
         // On the axis, across the edge, behind the apex.
         assert!(cone_meets_box(
             w,
             c,
-            s,
             &aabb([-0.1, -0.1, 5.0], [0.1, 0.1, 6.0])
         ));
         assert!(cone_meets_box(
             w,
             c,
-            s,
             &aabb([2.0, -0.1, 4.0], [3.0, 0.1, 4.1])
         ));
         assert!(!cone_meets_box(
             w,
             c,
-            s,
             &aabb([-1.0, -1.0, -3.0], [1.0, 1.0, -0.5])
         ));
         // Just outside the edge at 30°: x = tan 30° · z + 0.01 at z = 1.
@@ -225,29 +223,26 @@ mod tests {
         assert!(!cone_meets_box(
             w,
             c,
-            s,
             &aabb([x, -0.001, 0.999], [x + 1.0, 0.001, 1.0])
         ));
         // A box holding the apex.
-        assert!(cone_meets_box(w, c, s, &aabb([-1.0; 3], [1.0; 3])));
+        assert!(cone_meets_box(w, c, &aabb([-1.0; 3], [1.0; 3])));
     }
 
     #[test]
     fn wide_cone_uses_the_corners() {
         let w = [0.0, 0.0, 1.0];
         let a = 120f64.to_radians();
-        let (c, s) = (a.cos(), a.sin());
+        let c = a.cos();
         // Straight behind (angle 180°) is outside; 100° is inside.
         assert!(!cone_meets_box(
             w,
             c,
-            s,
             &aabb([-0.1, -0.1, -5.0], [0.1, 0.1, -4.0])
         ));
         assert!(cone_meets_box(
             w,
             c,
-            s,
             &aabb([5.0, -0.1, -1.0], [5.1, 0.1, -0.9])
         ));
     }

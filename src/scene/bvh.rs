@@ -21,7 +21,7 @@
 //! axis, with up to [`LEAF_SIZE`] lights a leaf: `O(N log N)` time and
 //! `2N / LEAF_SIZE` nodes.
 
-use super::bounds::{cone_meets_box, cylinder_meets_box, Aabb};
+use super::bounds::{cone_may_meet_box, cone_meets_box, cylinder_meets_box, Aabb};
 use super::reach::{Reach, Shape};
 use std::vec::Vec;
 
@@ -36,7 +36,8 @@ struct Bound {
     /// `θ`; `π` or more means every direction.
     half_angle: f64,
     cos: f64,
-    sin: f64,
+    /// `range²`.
+    range2: f64,
     range: f64,
 }
 
@@ -64,7 +65,7 @@ impl Bound {
             axis,
             half_angle,
             cos: libm::cos(half_angle),
-            sin: libm::sin(half_angle),
+            range2: range * range,
             range,
         }
     }
@@ -104,11 +105,10 @@ impl Bound {
     /// Whether anything below may reach the query box `q`.
     fn may_reach(&self, q: &Aabb) -> bool {
         let d = q.minus(&self.apexes);
-        if d.distance_to_origin() > self.range {
+        if d.distance2_to_origin() > self.range2 {
             return false;
         }
-        self.half_angle >= core::f64::consts::PI
-            || cone_meets_box(self.axis, self.cos, self.sin, &d)
+        self.half_angle >= core::f64::consts::PI || cone_may_meet_box(self.axis, self.cos, &d)
     }
 }
 
@@ -117,8 +117,8 @@ impl Bound {
 pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
     let d = q.relative_to(r.apex);
     match r.shape {
-        Shape::Cone { cos, sin, .. } => {
-            d.distance_to_origin() <= r.range && cone_meets_box(r.axis, cos, sin, &d)
+        Shape::Cone { cos, .. } => {
+            d.distance2_to_origin() <= r.range * r.range && cone_meets_box(r.axis, cos, &d)
         }
         Shape::Cylinder { radius } => {
             // The axis's rounding moves a point at distance |d| by about
@@ -127,7 +127,7 @@ pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
             let slack = r.slack * (radius + far);
             cylinder_meets_box(r.axis, radius + slack, -slack, r.range + slack, &d)
         }
-        Shape::Sphere => d.distance_to_origin() <= r.range,
+        Shape::Sphere => d.distance2_to_origin() <= r.range * r.range,
     }
 }
 

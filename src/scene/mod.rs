@@ -115,6 +115,11 @@ macro_rules! light_set {
                 self.core.get(id)
             }
 
+            /// Every light with its id, in push order.
+            pub fn iter(&self) -> impl Iterator<Item = (LightId, &$Light)> {
+                self.core.iter()
+            }
+
             /// The colour of the light with this id, if the set has it.
             pub fn color(&self, id: LightId) -> Option<glam::$V> {
                 self.core.color(id).map(glam::$V::from_array)

@@ -133,6 +133,13 @@ impl<L: SceneLight> Core<L> {
         self.lights.get(id.index())
     }
 
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (LightId, &L)> {
+        self.lights
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (LightId(i as u32), l))
+    }
+
     pub(crate) fn color(&self, id: LightId) -> Option<[L::F; 3]> {
         self.colors.get(id.index()).copied()
     }
@@ -309,7 +316,29 @@ fn is_finite<F: Real>(p: &[F; 3]) -> bool {
 
 /// The box of the points with finite coordinates, or `None` if there are
 /// none (the others are dark for every light).
-fn finite_bounds<F: Real>(points: impl Iterator<Item = [F; 3]>) -> Option<Aabb> {
+fn finite_bounds<F: Real>(points: impl Iterator<Item = [F; 3]> + Clone) -> Option<Aabb> {
+    // The common case in one pass: comparisons pass NaN over, and an
+    // infinite coordinate shows in the result.
+    let inf = F::from_f64(f64::INFINITY);
+    let (mut lo, mut hi) = ([inf; 3], [F::ZERO - inf; 3]);
+    for p in points.clone() {
+        for c in 0..3 {
+            if p[c] < lo[c] {
+                lo[c] = p[c];
+            }
+            if p[c] > hi[c] {
+                hi[c] = p[c];
+            }
+        }
+    }
+    if is_finite(&lo) && is_finite(&hi) {
+        // A point with a NaN coordinate may widen the box by its other
+        // coordinates: harmless, the box only has to hold the others.
+        return Some(Aabb {
+            min: lo.map(Real::to_f64),
+            max: hi.map(Real::to_f64),
+        });
+    }
     let mut bounds: Option<Aabb> = None;
     for p in points.filter(is_finite) {
         let b = Aabb::point(p.map(Real::to_f64));

@@ -4,8 +4,8 @@
 
 use super::fade::FadeLanes;
 use super::{
-    axial_geometry, dispatch, light_kernel, scaled_offset, shade, AxialGeometry, ProfileLanes,
-    WithProfile,
+    axial_geometry, dispatch, light_kernel, perpendicular2, scaled_offset, shade, AxialGeometry,
+    ProfileLanes, WithProfile,
 };
 use crate::batch::lanes::Lanes;
 use crate::lights::cylinder::CylinderModel;
@@ -62,13 +62,8 @@ fn cylinder_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
     d: [V; 3],
 ) -> (V, u64) {
     let zero = V::splat(V::Real::ZERO);
-    let AxialGeometry {
-        k,
-        perp2,
-        safe,
-        slow,
-        ..
-    } = axial_geometry(c.axis, d, c.min_dist2, c.max_dist2);
+    let AxialGeometry { k, safe, slow, .. } = axial_geometry(c.axis, d, c.min_dist2, c.max_dist2);
+    let perp2 = perpendicular2(c.axis, d);
     // In front of the light and within the falloff; whole chunks outside
     // skip the square root, the profile and the fade.
     let lit = V::and(safe, V::and(zero.lt(k), perp2.lt(c.falloff2)));

@@ -29,9 +29,10 @@ pub(crate) enum Towards<F> {
 /// (the location itself, and points extremely near or far), which the
 /// caller redoes with [`towards`].
 ///
-/// `(location − p) / |location − p|`, each step rounded once in the float
-/// type: the difference is exact to half an ulp whatever the magnitudes,
-/// so the direction is good to about three ulps per component.
+/// `(location − p) · (1 / |location − p|)`, each step rounded once in the
+/// float type: the difference is exact to half an ulp whatever the
+/// magnitudes, so the direction is good to about three and a half ulps
+/// per component.
 #[inline(always)]
 fn direction_lanes<V: Lanes>(location: [V; 3], [px, py, pz]: [V; 3]) -> ([V; 3], u64) {
     let all_lanes = u64::MAX >> (64 - V::WIDTH);
@@ -42,11 +43,10 @@ fn direction_lanes<V: Lanes>(location: [V; 3], [px, py, pz]: [V; 3]) -> ([V; 3],
     let min = V::splat(V::Real::from_f64(V::Real::MIN_SAFE_DIST2));
     let max = V::splat(V::Real::from_f64(V::Real::MAX_SAFE_DIST2));
     let safe = V::and(min.le(dist2), dist2.le(max));
-    let dist = dist2.sqrt();
-    (
-        [dx / dist, dy / dist, dz / dist],
-        V::bitmask(safe) ^ all_lanes,
-    )
+    // One division and three products rather than three divisions: the
+    // divisions were most of a scene's shading time.
+    let inv = V::splat(V::Real::ONE) / dist2.sqrt();
+    ([dx * inv, dy * inv, dz * inv], V::bitmask(safe) ^ all_lanes)
 }
 
 /// `towards` for one point, in `F`: the one-lane [`direction_lanes`], or

@@ -150,20 +150,23 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
     }
 }
 
-/// Where a chunk of offsets `d` lies relative to a light's unit axis `a`.
+/// Where a chunk of offsets `d` lies along a light's unit axis `a`.
 #[derive(Clone, Copy)]
 pub(crate) struct AxialGeometry<V: Lanes> {
     /// `d · a`: the distance along the axis.
     pub(crate) k: V,
     /// `|d|²`.
     pub(crate) dist2: V,
-    /// `|d × a|²`: the squared distance from the axis line.
-    pub(crate) perp2: V,
     /// The lanes whose `|d|²` is in the light's safe range.
     pub(crate) safe: V::Mask,
     /// The other lanes, as bits: the robust path redoes them.
     pub(crate) slow: u64,
 }
+
+// Deliberately unfused, on every kernel: the scalar path runs on baseline
+// x86-64, which has no FMA, and a light's scalar and batch results must
+// round alike. A one-ulp difference here would put a point right at a
+// hard edge on different sides of it.
 
 /// The chunk's [`AxialGeometry`]; `min_dist2..=max_dist2` is the range of
 /// squared distances the light's fast path takes.
@@ -175,24 +178,26 @@ pub(crate) fn axial_geometry<V: Lanes>(
     max_dist2: V,
 ) -> AxialGeometry<V> {
     let all_lanes = u64::MAX >> (64 - V::WIDTH);
-    // Deliberately unfused, on every kernel: the scalar path runs on
-    // baseline x86-64, which has no FMA, and a light's scalar and batch
-    // results must round alike. A one-ulp difference here would put a
-    // point right at a hard edge on different sides of it.
     let k = dx * ax + dy * ay + dz * az;
     let dist2 = dx * dx + dy * dy + dz * dz;
-    let cx = dy * az - dz * ay;
-    let cy = dz * ax - dx * az;
-    let cz = dx * ay - dy * ax;
-    let perp2 = cx * cx + cy * cy + cz * cz;
     let safe = V::and(min_dist2.le(dist2), dist2.le(max_dist2));
     AxialGeometry {
         k,
         dist2,
-        perp2,
         safe,
         slow: V::bitmask(safe) ^ all_lanes,
     }
+}
+
+/// `|d × a|²`: the squared distance of offsets `d` from the axis line
+/// (unfused, as [`axial_geometry`]). Computed apart, so that a chunk
+/// already known to be dark never computes it.
+#[inline(always)]
+pub(crate) fn perpendicular2<V: Lanes>([ax, ay, az]: [V; 3], [dx, dy, dz]: [V; 3]) -> V {
+    let cx = dy * az - dz * ay;
+    let cy = dz * ax - dx * az;
+    let cz = dx * ay - dy * ax;
+    cx * cx + cy * cy + cz * cz
 }
 
 // --- the batch engine --------------------------------------------------------

@@ -6,8 +6,8 @@
 
 use super::fade::FadeLanes;
 use super::{
-    axial_geometry, dispatch, light_kernel, scaled_offset, shade, AxialGeometry, ProfileLanes,
-    WithProfile,
+    axial_geometry, dispatch, light_kernel, perpendicular2, scaled_offset, shade, AxialGeometry,
+    ProfileLanes, WithProfile,
 };
 use crate::batch::lanes::Lanes;
 use crate::lights::spot::SpotModel;
@@ -19,6 +19,7 @@ struct SpotLanes<V> {
     location: [V; 3],
     axis: [V; 3],
     lit_sin2: V,
+    lit_cos2: V,
     min_dist2: V,
     max_dist2: V,
     profile: ProfileLanes<V>,
@@ -32,6 +33,7 @@ impl<V: Lanes> SpotLanes<V> {
             location: m.location.map(V::splat),
             axis: m.axis.map(V::splat),
             lit_sin2: V::splat(m.lit_sin2),
+            lit_cos2: V::splat(m.lit_cos2),
             min_dist2: V::splat(V::Real::from_f64(V::Real::MIN_SAFE_DIST2)),
             max_dist2: V::splat(V::Real::from_f64(V::Real::MAX_SAFE_DIST2)),
             profile: ProfileLanes::new(&m.profile, fast),
@@ -54,13 +56,21 @@ fn spot_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
     let AxialGeometry {
         k,
         dist2,
-        perp2,
         safe,
         slow,
     } = axial_geometry(s.axis, d, s.min_dist2, s.max_dist2);
+    // A first look from k and |d|² alone: a chunk whose lanes are all
+    // behind the light or outside the lit cone by the cosine test skips
+    // the cross product too. The test keeps every lane the exact test
+    // below could light (see `SpotModel::lit_cos2`).
+    let maybe = V::and(safe, V::and(zero.lt(k), (s.lit_cos2 * dist2).le(k * k)));
+    if V::bitmask(maybe) == 0 {
+        return (zero, slow);
+    }
     // In front of the light (the hard cut at 90°) and inside the widest
     // lit cone; whole chunks outside skip the square root, the division,
     // the profile and the fade.
+    let perp2 = perpendicular2(s.axis, d);
     let lit = V::and(safe, V::and(zero.lt(k), perp2.lt(s.lit_sin2 * dist2)));
     if V::bitmask(lit) == 0 {
         return (zero, slow);
