@@ -12,9 +12,9 @@
 //!   issue's baseline; it leaves out the `N·L` sum, so it is the cheaper
 //!   side). Timed on a sub-floor of [`SUB_FLOOR`] points and scaled per
 //!   point.
-//! - Culling: `lights_in_box` over every tile's box, the boxes computed
-//!   from the points as `shade_points` computes them: the share of the
-//!   shading time the queries and tile boxes take.
+//! - Culling: `shade_points`'s culling alone (`culling_only`: the boxes,
+//!   the hierarchy queries and the per-tile tests), as a share of the
+//!   shading time.
 //! - Lights per point: lights with a nonzero attenuation, averaged over
 //!   the floor.
 
@@ -201,18 +201,10 @@ fn measure(name: &str, set: &LightSet, points: &[Vec3], normals: &[Vec3]) -> Row
     let shade = fastest(|| set.shade_points(points, normals, &mut out).unwrap());
     black_box(&out);
 
-    // Culling alone: the tiles' boxes and their queries.
+    // Culling alone: what shade_points does to find each tile's lights
+    // (the group and tile boxes, the queries, the per-tile tests).
     let cull = fastest(|| {
-        let mut listed = 0;
-        for tile in points.chunks(TILE) {
-            let (min, max) = tile
-                .iter()
-                .fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), &p| {
-                    (lo.min(p), hi.max(p))
-                });
-            listed += set.lights_in_box(min, max).unwrap().count();
-        }
-        black_box(listed);
+        black_box(set.culling_only(points));
     });
 
     // All pairs on the middle of the floor: every light over every point.
@@ -332,8 +324,61 @@ fn main() {
     if let Some(p) = big.par_ratio {
         println!("- par_shade_points over shade_points at N = 16384: {p:.2}× (target >= 1.8×)");
     }
+    build_cost();
     #[cfg(feature = "rayon")]
     stream();
+}
+
+/// What building a set of 100 000 lights costs: the pushes (each works
+/// out its light's reach) and the hierarchy (built by the first query),
+/// and the bytes held per light. The lights are spots of the stage's kind
+/// on a 316 × 316 grid, pushed in a shuffled order, at a cutoff of 1/1024
+/// (which makes each push bisect for its cone's edge).
+fn build_cost() {
+    const LIGHTS: usize = 100_000;
+    let side = 317;
+    let mut order: Vec<usize> = (0..side * side).collect();
+    let mut state = 0x00DD_BA11_u64;
+    for i in (1..order.len()).rev() {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        order.swap(i, (state % (i as u64 + 1)) as usize);
+    }
+    let lights: Vec<SpotLight> = order[..LIGHTS]
+        .iter()
+        .map(|&k| {
+            let (x, y) = ((k % side) as f32, (k / side) as f32);
+            SpotLight::builder(Vec3::new(x, y, HEIGHT), Vec3::new(x, y, 0.0))
+                .radius(5.0)
+                .falloff(10.0)
+                .tightness(if k % 2 == 0 { 0.0 } else { 7.3 })
+                .build()
+                .unwrap()
+        })
+        .collect();
+    let mut best_push = Duration::MAX;
+    let mut best_build = Duration::MAX;
+    let mut bytes = 0;
+    for _ in 0..3 {
+        let mut set = LightSet::with_cutoff(1.0 / 1024.0).unwrap();
+        let start = Instant::now();
+        for light in &lights {
+            set.push(*light, Vec3::ONE).unwrap();
+        }
+        best_push = best_push.min(start.elapsed());
+        let start = Instant::now();
+        black_box(set.lights_in_box(Vec3::ZERO, Vec3::ONE).unwrap().count());
+        best_build = best_build.min(start.elapsed());
+        bytes = set.memory_bytes();
+    }
+    println!(
+        "- building 100 000 lights (shuffled, cutoff 1/1024): pushes {:.0} ns per light, hierarchy {:.0} ns per light ({:.1} ms), {} bytes per light",
+        best_push.as_secs_f64() * 1e9 / LIGHTS as f64,
+        best_build.as_secs_f64() * 1e9 / LIGHTS as f64,
+        best_build.as_secs_f64() * 1e3,
+        bytes / LIGHTS
+    );
 }
 
 /// `par_intensity_batch` over 4M streamed points at tightness 7.3 against

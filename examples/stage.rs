@@ -50,7 +50,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use spotlight::glam::Vec3;
-use spotlight::{Attenuation, CylinderLight, Light, LightSet, SpotLight};
+use spotlight::{CylinderLight, Light, LightSet, SpotLight};
 
 /// The output folder when none is given on the command line.
 const DEFAULT_OUT_DIR: &str = "figures";

@@ -78,6 +78,14 @@ impl Aabb {
         [0, 1, 2].map(|i| 0.5 * self.min[i] + 0.5 * self.max[i])
     }
 
+    /// A ball holding the box: its centre and a radius (the half
+    /// diagonal, enlarged for the rounding of both).
+    pub(crate) fn ball(&self) -> ([f64; 3], f64) {
+        let c = self.center();
+        let half = [0, 1, 2].map(|i| (self.max[i] - c[i]).max(c[i] - self.min[i]));
+        (c, norm(half) * (1.0 + 1e-12))
+    }
+
     /// Whether the box holds the origin.
     fn holds_origin(&self) -> bool {
         (0..3).all(|i| self.min[i] <= 0.0 && 0.0 <= self.max[i])

@@ -131,6 +131,47 @@ pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
     }
 }
 
+/// Whether one light's reach may meet the ball of `radius` round `c`: a
+/// cheaper test than [`reach_meets_box`] (one square root), for sorting a
+/// group's lights into its tiles. Conservative.
+pub(crate) fn reach_meets_ball(r: &Reach, c: [f64; 3], radius: f64) -> bool {
+    let v = [c[0] - r.apex[0], c[1] - r.apex[1], c[2] - r.apex[2]];
+    let dist2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if dist2 <= radius * radius {
+        return true;
+    }
+    let dist = libm::sqrt(dist2);
+    let w = r.axis;
+    let k = v[0] * w[0] + v[1] * w[1] + v[2] * w[2];
+    match r.shape {
+        Shape::Cone { cos, sin, .. } => {
+            if dist - radius > r.range {
+                return false;
+            }
+            // The ball subtends β = asin(radius/dist) from the apex: it
+            // meets the cone iff the angle to its centre is at most α + β,
+            // i.e. k >= cos α · √(dist² − radius²) − sin α · radius. Past
+            // 90° (cos α <= 0) α + β may pass π: keep the light.
+            cos <= 0.0 || k >= cos * libm::sqrt(dist2 - radius * radius) - sin * radius
+        }
+        Shape::Cylinder { radius: reach } => {
+            // The distance from the axis line by the cross product (no
+            // cancellation), with the axis's rounding as slack.
+            let x = [
+                v[1] * w[2] - v[2] * w[1],
+                v[2] * w[0] - v[0] * w[2],
+                v[0] * w[1] - v[1] * w[0],
+            ];
+            let off_axis = libm::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+            let slack = r.slack * (reach + dist + radius);
+            k + radius >= -slack
+                && k - radius <= r.range + slack
+                && off_axis - radius <= reach + slack
+        }
+        Shape::Sphere => dist - radius <= r.range,
+    }
+}
+
 /// A node: a leaf's lights are `order[first..first + count]`; an inner
 /// node's children are the next node and node `first`.
 #[derive(Clone, Copy, Debug)]

@@ -69,6 +69,27 @@ macro_rules! light_enum {
                 }
             }
 
+            /// The attenuation at a point (see [`Attenuation::intensity`]).
+            pub fn intensity(&self, point: glam::$V) -> $F {
+                self.inner().intensity(point)
+            }
+
+            /// The direction towards the light for shading (see
+            /// [`Attenuation::light_direction`]).
+            pub fn light_direction(&self, point: glam::$V) -> glam::$V {
+                self.inner().light_direction(point)
+            }
+
+            /// The attenuation at structure-of-arrays points (see
+            /// [`Attenuation::intensity_batch`]).
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] if the four slices differ in
+            /// length; `out` is then untouched.
+            pub fn intensity_batch(&self, xs: &[$F], ys: &[$F], zs: &[$F], out: &mut [$F]) -> Result<(), Error> {
+                self.inner().intensity_batch(xs, ys, zs, out)
+            }
+
             /// Where the light is.
             pub fn location(&self) -> glam::$V {
                 match self {
@@ -171,10 +192,11 @@ light_enum! {
     /// Any light of a [`LightSet`](crate::LightSet): a [`SpotLight`], a
     /// [`CylinderLight`] or a [`PointLight`] (`f32`, [`glam::Vec3`]), each
     /// convertible into it with `From`. It implements [`Attenuation`] by
-    /// forwarding to the light it holds.
+    /// forwarding to the light it holds, and has the trait's methods as
+    /// inherent methods too.
     ///
     /// ```
-    /// use spotlight::{glam::Vec3, Attenuation, Light, PointLight};
+    /// use spotlight::{glam::Vec3, Light, PointLight};
     /// let light: Light = PointLight::new(Vec3::ZERO)?.into();
     /// assert_eq!(light.intensity(Vec3::X), 1.0);
     /// # Ok::<(), spotlight::Error>(())

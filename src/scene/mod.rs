@@ -180,6 +180,14 @@ macro_rules! light_set {
                 Ok(())
             }
 
+            /// The culling `shade_points` does for `points`, alone: how
+            /// many lights its tiles would be shaded with. For timing the
+            /// culling's share in benches; not part of the stable API.
+            #[doc(hidden)]
+            pub fn culling_only(&self, points: &[glam::$V]) -> usize {
+                self.core.cull_only(points)
+            }
+
             /// Calls `visit` once for each light that reaches the tile
             /// `points` (its attenuation is at least the cutoff at one of
             /// them at least, more than 0 for a cutoff of 0), in push

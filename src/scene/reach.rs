@@ -52,8 +52,8 @@ pub(crate) struct Reach {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Shape {
     /// The points within `half_angle` of the axis (which may pass 90°, by
-    /// the slack, for a light that reaches 90°), and its cosine.
-    Cone { half_angle: f64, cos: f64 },
+    /// the slack, for a light that reaches 90°), with its cosine and sine.
+    Cone { half_angle: f64, cos: f64, sin: f64 },
     /// The points in front of the light (`k > 0`) within `radius` of the
     /// axis line (slack for the axis's rounding not included: it grows
     /// with the distance, see [`Reach::slack`]).
@@ -215,6 +215,7 @@ pub(crate) fn spot(
         shape: Shape::Cone {
             half_angle,
             cos: libm::cos(half_angle),
+            sin: libm::sin(half_angle),
         },
         range: inputs.fade_range(),
         slack: s,
