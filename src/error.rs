@@ -245,3 +245,12 @@ pub(crate) fn same_lengths(first: usize, others: &[(&'static str, usize)]) -> Re
         None => Ok(()),
     }
 }
+
+/// Checks a structure-of-arrays batch call's slices: `ys`, `zs` and `out`
+/// as long as `xs`.
+pub(crate) fn batch_lengths<T>(xs: &[T], ys: &[T], zs: &[T], out: &[T]) -> Result<(), Error> {
+    same_lengths(
+        xs.len(),
+        &[("ys", ys.len()), ("zs", zs.len()), ("out", out.len())],
+    )
+}

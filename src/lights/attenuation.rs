@@ -248,10 +248,7 @@ macro_rules! light_methods {
                 zs: &[$F],
                 out: &mut [$F],
             ) -> Result<(), Error> {
-                crate::error::same_lengths(
-                    xs.len(),
-                    &[("ys", ys.len()), ("zs", zs.len()), ("out", out.len())],
-                )?;
+                crate::error::batch_lengths(xs, ys, zs, out)?;
                 crate::batch::kernel::intensity_soa(
                     self.kernel,
                     &self.model,
@@ -279,10 +276,7 @@ macro_rules! light_methods {
                 zs: &[$F],
                 out: &mut [$F],
             ) -> Result<(), Error> {
-                crate::error::same_lengths(
-                    xs.len(),
-                    &[("ys", ys.len()), ("zs", zs.len()), ("out", out.len())],
-                )?;
+                crate::error::batch_lengths(xs, ys, zs, out)?;
                 crate::parallel::batch(xs, ys, zs, out, |x, y, z, o| self.attenuate(x, y, z, o));
                 Ok(())
             }

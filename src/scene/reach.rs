@@ -108,6 +108,16 @@ impl ReachInputs<'_> {
         self.cutoff / self.fade_max() - absolute_error(self.accuracy, self.mantissa_bits)
     }
 
+    /// The largest `u` at which the profile can still bring the
+    /// attenuation to the cutoff (its last nonzero `u` for a cutoff of 0).
+    fn profile_reach(&self, profile: &Profile<f64>) -> f64 {
+        profile_reach(
+            profile,
+            profile_limit(profile, 1.0),
+            self.profile_threshold(),
+        )
+    }
+
     /// How far the fade lets the attenuation reach the cutoff (the distance
     /// from the location, or along a cylinder's axis); infinite without a
     /// limit.
@@ -201,11 +211,7 @@ pub(crate) fn spot(
     inputs: &ReachInputs,
 ) -> Reach {
     let s = slack(inputs.mantissa_bits);
-    let u = profile_reach(
-        profile,
-        profile_limit(profile, 1.0),
-        inputs.profile_threshold(),
-    );
+    let u = inputs.profile_reach(profile);
     // The versine u = 1 − cos θ = 2 sin²(θ/2).
     let theta = 2.0 * libm::asin(libm::sqrt(0.5 * u));
     let half_angle = theta * (1.0 + s) + s;
@@ -232,11 +238,7 @@ pub(crate) fn cylinder(
     inputs: &ReachInputs,
 ) -> Reach {
     let s = slack(inputs.mantissa_bits);
-    let u = profile_reach(
-        profile,
-        profile_limit(profile, 1.0),
-        inputs.profile_threshold(),
-    );
+    let u = inputs.profile_reach(profile);
     Reach {
         apex: location,
         axis,
