@@ -178,19 +178,31 @@ pub(crate) fn cylinder_meets_box(w: [f64; 3], radius: f64, lo: f64, hi: f64, b: 
         return false;
     }
     // Separating planes parallel to the axis: every point of the
-    // cylinder has u·d <= radius for a unit u perpendicular to w.
+    // cylinder has u·d <= radius for a unit u perpendicular to w. The part
+    // of p off the axis is taken twice (the second pass removes what
+    // rounding left along w), skipped where p lies on the axis (it is
+    // then rounding noise), and what is still left along w is paid for
+    // over the box's extent.
     let c = b.center();
     let along = |p: [f64; 3]| {
         let k = dot(w, p);
         [0, 1, 2].map(|i| p[i] - k * w[i])
     };
+    let perpendicular = |p: [f64; 3]| {
+        let off = along(p);
+        if norm(off) <= 1e-9 * (norm(p) + f64::MIN_POSITIVE) {
+            return None;
+        }
+        normalize(along(normalize(off)?))
+    };
     let nearest = b.clamp(w.map(|x| x * dot(w, c)));
-    for u in [normalize(along(c)), normalize(along(nearest))]
+    let far = b.farthest_from_origin();
+    for u in [perpendicular(c), perpendicular(nearest)]
         .into_iter()
         .flatten()
     {
         // min of u·d over the box is −support(−u).
-        if -b.support(u.map(|x| -x)) > radius {
+        if -b.support(u.map(|x| -x)) > radius + libm::fabs(dot(u, w)) * far {
             return false;
         }
     }

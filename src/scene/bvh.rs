@@ -28,6 +28,14 @@ use std::vec::Vec;
 /// The most lights in a leaf.
 const LEAF_SIZE: usize = 4;
 
+/// The narrowest cone a node keeps, radians (`2^-20`): its cosine is
+/// still below 1 by far more than `f64` rounding.
+const MIN_NODE_ANGLE: f64 = 9.5367431640625e-7;
+
+/// Added to every angle between two axes taken by `acos` (see
+/// [`Bound::merge`]).
+const ACOS_SLACK: f64 = 3e-8;
+
 /// A node's bounds on every reach below it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Bound {
@@ -49,7 +57,7 @@ impl Bound {
             // A ray swept over a disc of the radius, with room for the
             // axis's rounding (see `Reach::slack`).
             Shape::Cylinder { radius } => (
-                Aabb::point(r.apex).grown(radius),
+                Aabb::point(r.apex).grown(radius * (1.0 + r.slack)),
                 2.0 * r.slack,
                 r.range * (1.0 + r.slack),
             ),
@@ -59,7 +67,9 @@ impl Bound {
     }
 
     fn new(apexes: Aabb, axis: [f64; 3], half_angle: f64, range: f64) -> Bound {
-        let half_angle = half_angle.min(core::f64::consts::PI);
+        // At least MIN_NODE_ANGLE: a narrower cone's cosine rounds to 1,
+        // and the plane tests lose their direction.
+        let half_angle = half_angle.clamp(MIN_NODE_ANGLE, core::f64::consts::PI);
         Bound {
             apexes,
             axis,
@@ -93,8 +103,9 @@ impl Bound {
                 .iter()
                 .map(|b| {
                     let c = b.axis[0] * axis[0] + b.axis[1] * axis[1] + b.axis[2] * axis[2];
-                    // acos rounds; a little more angle keeps it a bound.
-                    libm::acos(c.clamp(-1.0, 1.0)) + 1e-12
+                    // acos near 1 resolves angles only to about
+                    // √(2·2^-53) = 1.5e-8: more angle keeps it a bound.
+                    libm::acos(c.clamp(-1.0, 1.0)) + ACOS_SLACK
                 })
                 .fold(0.0, f64::max);
             (axis, spread)

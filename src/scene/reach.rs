@@ -32,6 +32,10 @@ use crate::accuracy::Accuracy;
 use crate::lights::fade::{FadeKind, FadeModel};
 use crate::lights::profile::{Band, Profile};
 
+/// What the `f64` cone tests' rounding of a cosine may be worth,
+/// `16 · 2^-53`: divided by `sin θ`, the angle it moves an edge at θ by.
+const COSINE_ROUNDING: f64 = 16.0 * f64::EPSILON / 2.0;
+
 /// The region a light reaches, in `f64`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Reach {
@@ -214,7 +218,11 @@ pub(crate) fn spot(
     let u = inputs.profile_reach(profile);
     // The versine u = 1 − cos θ = 2 sin²(θ/2).
     let theta = 2.0 * libm::asin(libm::sqrt(0.5 * u));
-    let half_angle = theta * (1.0 + s) + s;
+    // The cone tests compare cosines in f64, which resolve an angle θ
+    // only to about 2^-53 / sin θ: near the axis that is more than the
+    // slack.
+    let cosine_rounding = COSINE_ROUNDING / libm::sin(theta).max(f64::MIN_POSITIVE);
+    let half_angle = (theta * (1.0 + s) + s + cosine_rounding).min(core::f64::consts::PI);
     Reach {
         apex: location,
         axis,
