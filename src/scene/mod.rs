@@ -7,7 +7,8 @@
 //! light's own parameters (`reach.rs` gives each bound). A hierarchy over
 //! those regions (`bvh.rs`) answers "which lights can reach this box" in
 //! about the time it takes to list them; points are shaded in tiles of
-//! consecutive points, each culled by its box, then lit by each reaching
+//! consecutive points, culled by their boxes (four tiles to a query, then
+//! a ball test per tile), then lit by each reaching
 //! light's batch kernel.
 //!
 //! The layers: `reach` (what a light reaches), `bounds` (boxes against
@@ -149,7 +150,7 @@ macro_rules! light_set {
             /// `out[i] = Σ color · (A(points[i]) · max(0, N·L))` over the
             /// set, with `N = normals[i]` and `L` the light's own
             /// `light_direction`, summed in push order. Points are shaded
-            /// in tiles of consecutive points, each culled by its box and
+            /// in tiles of consecutive points, culled by their boxes and
             /// lit by each reaching light's batch kernel, so points near
             /// each other in the slice should be near each other in space.
             ///
