@@ -41,6 +41,7 @@ const HEIGHT: f32 = 10.0;
 const REACHING: f32 = 4.0;
 /// Timing: the fastest of this many runs (the machine is shared).
 const RUNS: usize = 7;
+#[cfg(feature = "rayon")]
 const STREAM_POINTS: usize = 4 << 20;
 
 /// The floor's points, tile by tile (16 × 16 points a tile, so that each
