@@ -318,11 +318,7 @@ impl<L: SceneLight> Core<L> {
         if ids.is_empty() {
             return;
         }
-        let pad = points
-            .iter()
-            .map(|p| p.xyz())
-            .find(is_finite)
-            .unwrap_or([L::F::ZERO; 3]);
+        let pad = pad_point(points);
         let mut soa = [(); 3].map(|_| Vec::with_capacity(padded));
         for p in points
             .iter()
@@ -349,6 +345,17 @@ impl<L: SceneLight> Core<L> {
             }
         }
     }
+}
+
+/// What a run of points is padded to whole vectors with: its first
+/// finite point (or the origin), so that no lane of the pad takes a slow
+/// path.
+fn pad_point<F: Real, P: Xyz<F>>(points: &[P]) -> [F; 3] {
+    points
+        .iter()
+        .map(|p| p.xyz())
+        .find(is_finite)
+        .unwrap_or([F::ZERO; 3])
 }
 
 fn is_finite<F: Real>(p: &[F; 3]) -> bool {
@@ -402,11 +409,7 @@ impl<F: Real> Tile<F> {
     fn new<P: Xyz<F>>(points: &[P], normals: &[P]) -> Self {
         let len = points.len();
         let padded = len.next_multiple_of(MAX_WIDTH);
-        let pad = points
-            .iter()
-            .map(|p| p.xyz())
-            .find(is_finite)
-            .unwrap_or([F::ZERO; 3]);
+        let pad = pad_point(points);
         let mut tile = Tile {
             xyz: [[F::ZERO; TILE]; 3],
             normal: [[F::ZERO; TILE]; 3],
