@@ -118,6 +118,7 @@ pub use glam;
 mod accuracy;
 mod batch;
 mod curves;
+mod emission;
 mod error;
 mod lights;
 #[cfg(feature = "rayon")]
@@ -129,6 +130,7 @@ mod scene;
 pub use accuracy::Accuracy;
 pub use batch::Kernel;
 pub use curves::smoothstep;
+pub use emission::{DEmission, Emission};
 pub use error::Error;
 pub use lights::attenuation::Attenuation;
 pub use lights::cylinder::{

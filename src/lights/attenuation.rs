@@ -428,7 +428,7 @@ macro_rules! axis_light {
     (
         $(#[$meta:meta])*
         $Light:ident, $Builder:ident, $F:ident, $V:ident;
-        $Model:ident, check $check:path;
+        $Model:ident, check $check:path, emission $Emission:ident;
         defaults $defaults_doc:literal;
         $($param:ident = $default:expr, $param_doc:literal;)*
         $(#[$new_doc:meta])*
@@ -443,6 +443,8 @@ macro_rules! axis_light {
             model: $Model<$F>,
             /// The same light in `f64`, for the robust path.
             exact: $Model<f64>,
+            /// Its power and emission sampler, in `f64`.
+            emission: crate::emission::$Emission,
         }
 
         #[doc = concat!("Builds a [`", stringify!($Light), "`]; unset parameters take POV-Ray's defaults ",
@@ -490,6 +492,7 @@ macro_rules! axis_light {
                     kernel,
                     model: $Model::new(&params),
                     exact: $Model::new(&params),
+                    emission: crate::emission::$Emission::new(params.radius, params.falloff, params.tightness),
                 })
             }
         }
@@ -528,9 +531,12 @@ macro_rules! axis_light {
                 glam::$V::from_array(self.model.axis)
             }
             /// The light's model in `f64`, as the robust path has it.
-            #[cfg(feature = "std")]
             pub(crate) fn exact_model(&self) -> &$Model<f64> {
                 &self.exact
+            }
+            /// Its emission, in `f64`.
+            pub(crate) fn emission(&self) -> &crate::emission::$Emission {
+                &self.emission
             }
             $(
                 #[doc = concat!("The ", stringify!($param), ", as given: ", $param_doc, ".")]

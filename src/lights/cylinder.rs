@@ -107,7 +107,7 @@ macro_rules! cylinder_light {
         axis_light! {
             $(#[$meta])*
             $Light, $Builder, $F, $V;
-            CylinderModel, check CylinderModel::<f64>::check;
+            CylinderModel, check CylinderModel::<f64>::check, emission CylinderEmission;
             defaults "radius 0.75, falloff 1, tightness 0";
             radius = DEFAULT_CYLINDER_RADIUS, "the distance from the axis, in scene units, out to which the smooth band is 1; 0 or less means no band";
             falloff = DEFAULT_CYLINDER_FALLOFF, "the distance from the axis, in scene units, from which on there is no light; must be above 0";

@@ -108,7 +108,6 @@ macro_rules! point_light {
             }
 
             /// The light's model in `f64`, as the robust path has it.
-            #[cfg(feature = "std")]
             pub(crate) fn exact_model(&self) -> &PointModel<f64> {
                 &self.exact
             }

@@ -100,7 +100,7 @@ macro_rules! spot_light {
         axis_light! {
             $(#[$meta])*
             $Light, $Builder, $F, $V;
-            SpotModel, check SpotModel::<f64>::check;
+            SpotModel, check SpotModel::<f64>::check, emission SpotEmission;
             defaults "radius 30°, falloff 45°, tightness 0";
             radius = DEFAULT_RADIUS, "the hot-spot half angle in degrees, full intensity inside it";
             falloff = DEFAULT_FALLOFF, "the outer cone half angle in degrees, no light beyond it";

@@ -1,0 +1,240 @@
+//! A cylinder light's emission: the power through its cross-section, the
+//! exact inverse CDF of where on the disc a ray starts, and its density,
+//! in `f64`.
+//!
+//! With `x = ρ / falloff`, `r₀ = radius / falloff`, `b = 1 − r₀` and
+//! `m = t + 1`, the profile is `A = (1 − x)^t · S` and an area is
+//! `dA = falloff² · x dx dφ`, so the mass in `x` has density `x·A(x)`:
+//!
+//! - the inner disc `[0, x]` holds
+//!   `(1 − (1 + m x)(1 − x)^m) / (m(m + 1)) = −expm1(λ(x)) / (m(m + 1))`,
+//!   `λ(x) = log1pmx(m x) + m·log1pmx(−x)`, both terms `<= 0` (no
+//!   cancellation; `log1pmx(y) = ln(1 + y) − y`); with no band the rest
+//!   beyond `x`, with `y = 1 − x`, is `y^m (1 + m x) / (m(m + 1))`;
+//! - the band, measured from the rim by `η = (1 − x)/b` (`η = 1` at the
+//!   radius), holds `C(η) = b^m η^(t+3) B(η) / ((t + 3)(t + 4)(t + 5))`
+//!   between the rim and `η`, with
+//!   `B = (t + 9) + ζ(t + 3)(t + 9) + 2ζ²(t + 3)(t + 4) + r₀η(t + 3)(3(t + 5) − 2η(t + 4))`,
+//!   `ζ = 1 − η`: every term positive (the expanded polynomial cancels by a
+//!   factor `t` at the radius).
+//!
+//! The power is `2π falloff² (P_in + P_band)`.
+
+use super::solve::{self, Mass, Target};
+use super::special::{log1pmx, pow_ln};
+
+/// Everything the emission of one cylinder light needs, computed once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct CylinderEmission {
+    falloff: f64,
+    tightness: f64,
+    /// `radius / falloff` when there is a band, else 1 (the inner disc is
+    /// the whole disc).
+    r0: f64,
+    band: bool,
+    /// `b^(t+1)`, `b = 1 − r₀`.
+    b_m: f64,
+    /// Masses of the inner disc, the band, and both, per unit `φ` and
+    /// `falloff²`.
+    p_in: f64,
+    p_band: f64,
+    p_c: f64,
+}
+
+impl CylinderEmission {
+    /// From the light's parameters (scene units; `falloff > 0`).
+    pub(crate) fn new(radius: f64, falloff: f64, tightness: f64) -> Self {
+        let t = tightness;
+        let m = t + 1.0;
+        let band = radius > 0.0 && radius < falloff;
+        let mut light = CylinderEmission {
+            falloff,
+            tightness: t,
+            r0: 1.0,
+            band,
+            b_m: 0.0,
+            p_in: 1.0 / (m * (m + 1.0)),
+            p_band: 0.0,
+            p_c: 0.0,
+        };
+        if band {
+            let r0 = radius / falloff;
+            light.r0 = r0;
+            light.b_m = pow_ln(libm::log1p(-r0), m);
+            light.p_in = light.inner_below(r0);
+            light.p_band = light.b_m * light.b_form(1.0) / ((t + 3.0) * (t + 4.0) * (t + 5.0));
+        }
+        light.p_c = light.p_in + light.p_band;
+        light
+    }
+
+    /// `∫ A dA` over the cross-section, in scene units squared.
+    pub(crate) fn power(&self) -> f64 {
+        core::f64::consts::TAU * self.falloff * self.falloff * self.p_c
+    }
+
+    pub(crate) fn falloff(&self) -> f64 {
+        self.falloff
+    }
+
+    /// The profile at `x = ρ / falloff`.
+    pub(crate) fn profile(&self, x: f64) -> f64 {
+        if !(0.0..1.0).contains(&x) {
+            return 0.0;
+        }
+        let tilt = pow_ln(libm::log1p(-x), self.tightness);
+        if !self.band || x <= self.r0 {
+            return tilt;
+        }
+        let p = (1.0 - x) / (1.0 - self.r0);
+        tilt * (p * p * (3.0 - 2.0 * p))
+    }
+
+    /// The density per unit area at `x = ρ / falloff`.
+    pub(crate) fn pdf(&self, x: f64) -> f64 {
+        self.profile(x) / self.power()
+    }
+
+    /// `x = ρ / falloff` for the first sample dimension `u` (in
+    /// `[0, 1]`), monotone in `u`, and the root finder's iterations.
+    pub(crate) fn sample_radius(&self, u: f64) -> (f64, u32) {
+        let mass = u * self.p_c;
+        let rest = (1.0 - u) * self.p_c;
+        let (x, steps) = if mass <= self.p_in || !self.band {
+            let target = Target {
+                below: mass.min(self.p_in),
+                above: if self.band { self.p_in - mass } else { rest },
+            };
+            solve::invert(
+                |x| self.inner_state(x),
+                self.r0,
+                target,
+                self.inner_start(target),
+            )
+        } else {
+            let target = Target {
+                below: rest,
+                above: (mass - self.p_in).max(0.0),
+            };
+            let (eta, steps) = solve::invert(
+                |eta| self.band_state(eta),
+                1.0,
+                target,
+                self.band_start(target),
+            );
+            (1.0 - (1.0 - self.r0) * eta, steps)
+        };
+        (x.clamp(0.0, 1.0 - f64::EPSILON / 2.0), steps)
+    }
+
+    /// The inner disc's mass on `[0, x]`.
+    fn inner_below(&self, x: f64) -> f64 {
+        let m = self.tightness + 1.0;
+        let lambda = log1pmx(m * x) + m * log1pmx(-x);
+        -libm::expm1(lambda) / (m * (m + 1.0))
+    }
+
+    fn inner_state(&self, x: f64) -> Mass {
+        let t = self.tightness;
+        let m = t + 1.0;
+        let below = self.inner_below(x);
+        let above = if self.band {
+            (self.p_in - below).max(0.0)
+        } else {
+            let y = 1.0 - x;
+            pow_ln(libm::log(y), m) * (1.0 + m * x) / (m * (m + 1.0))
+        };
+        Mass {
+            below,
+            above,
+            density: x * pow_ln(libm::log1p(-x), t),
+            above_rounding: if self.band {
+                2.0 * f64::EPSILON * self.p_in
+            } else {
+                0.0
+            },
+        }
+    }
+
+    /// A start for the inner disc: `x² / 2` bounds the mass below from
+    /// above, and with no band `y^m / m` bounds the mass beyond from
+    /// above; either gives a bound of the root on its side.
+    fn inner_start(&self, target: Target) -> f64 {
+        if target.below <= target.above || self.band {
+            libm::sqrt(2.0 * target.below).min(0.5 * self.r0)
+        } else {
+            let m = self.tightness + 1.0;
+            1.0 - libm::pow(m * target.above, 1.0 / m)
+        }
+    }
+
+    /// `B(η)` of the module documentation.
+    fn b_form(&self, eta: f64) -> f64 {
+        let t = self.tightness;
+        let zeta = 1.0 - eta;
+        (t + 9.0)
+            + zeta * (t + 3.0) * (t + 9.0)
+            + 2.0 * zeta * zeta * (t + 3.0) * (t + 4.0)
+            + self.r0 * eta * (t + 3.0) * (3.0 * (t + 5.0) - 2.0 * eta * (t + 4.0))
+    }
+
+    /// The band at `η` (from the rim): mass between the rim and `η` is
+    /// "below".
+    fn band_state(&self, eta: f64) -> Mass {
+        let t = self.tightness;
+        let b = 1.0 - self.r0;
+        let below = self.b_m * pow_ln(libm::log(eta), t + 3.0) * self.b_form(eta)
+            / ((t + 3.0) * (t + 4.0) * (t + 5.0));
+        // dC/dη = b · x (bη)^t η²(3 − 2η), x = 1 − bη.
+        let x = 1.0 - b * eta;
+        let density = b * x * pow_ln(libm::log(b * eta), t) * eta * eta * (3.0 - 2.0 * eta);
+        Mass {
+            below,
+            above: (self.p_band - below).max(0.0),
+            density,
+            above_rounding: 2.0 * f64::EPSILON * self.p_band,
+        }
+    }
+
+    /// A start for the band: `C(η) ≈ P_band · η^(t+3)` near the rim.
+    fn band_start(&self, target: Target) -> f64 {
+        let total = target.below + target.above;
+        libm::pow(target.below / total, 1.0 / (self.tightness + 3.0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_band_is_the_beta_integral() {
+        for t in [0.0, 1.0, 7.3] {
+            let e = CylinderEmission::new(0.0, 2.0, t);
+            let want = core::f64::consts::TAU * 4.0 / ((t + 1.0) * (t + 2.0));
+            assert!((e.power() - want).abs() <= 4.0 * f64::EPSILON * want);
+        }
+    }
+
+    #[test]
+    fn band_mass_from_the_rim_reaches_the_total_at_the_radius() {
+        let e = CylinderEmission::new(0.75, 1.0, 0.0);
+        // t = 0: the disc out to 0.75 holds 0.75²/2; the band
+        // ∫ x S dx over [0.75, 1].
+        let inner = 0.75 * 0.75 / 2.0;
+        assert!((e.p_in - inner).abs() < 1e-16);
+        let s = |x: f64| {
+            let p = (1.0 - x) / 0.25;
+            x * p * p * (3.0 - 2.0 * p)
+        };
+        // Simpson's rule on a cubic·linear (degree 4): 2 000 panels is plenty.
+        let n = 2000;
+        let h = 0.25 / n as f64;
+        let mut band = s(0.75) + s(1.0);
+        for i in 1..n {
+            band += s(0.75 + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        band *= h / 3.0;
+        assert!((e.p_band - band).abs() < 1e-14, "{} vs {band}", e.p_band);
+    }
+}

@@ -1,0 +1,277 @@
+//! The emission methods of every light type, generated once for both
+//! float widths.
+
+use super::{direction_at, disc_point, scaled_squares, unit, DEmission, Emission};
+use crate::error::{same_lengths, Error};
+use crate::real::Real;
+use crate::{CylinderLight, DCylinderLight, DPointLight, DSpotLight, PointLight, SpotLight};
+
+/// `4π`: a point light's power, in steradians.
+const FOUR_PI: f64 = 2.0 * core::f64::consts::TAU;
+
+/// The batch method every light type shares.
+macro_rules! shared_methods {
+    ($F:ident, $Emission:ident) => {
+        /// [`sample_emission`](Self::sample_emission) for each pair of
+        /// sample coordinates, written to `out`.
+        ///
+        /// # Errors
+        /// [`Error::LengthMismatch`] if the slices differ in length.
+        pub fn sample_emission_batch(
+            &self,
+            u: &[[$F; 2]],
+            out: &mut [$Emission],
+        ) -> Result<(), Error> {
+            same_lengths(u.len(), &[("out", out.len())])?;
+            for (u, out) in u.iter().zip(out) {
+                *out = self.sample_emission(*u);
+            }
+            Ok(())
+        }
+    };
+}
+
+/// A ray record from `f64` parts, rounded once to the light's type.
+macro_rules! record {
+    ($Emission:ident, $F:ident, $V:ident, $origin:expr, $direction:expr, $profile:expr, $power:expr) => {{
+        let (profile, power): (f64, f64) = ($profile, $power);
+        let pdf = profile / power;
+        let weight = if pdf > 0.0 { profile / pdf } else { power };
+        $Emission {
+            origin: glam::$V::from_array($origin.map(<$F as Real>::from_f64)),
+            direction: glam::$V::from_array($direction.map(<$F as Real>::from_f64)),
+            pdf: <$F as Real>::from_f64(pdf),
+            weight: <$F as Real>::from_f64(weight),
+        }
+    }};
+}
+
+/// The emission methods of a spotlight type.
+macro_rules! spot_methods {
+    ($Light:ident, $F:ident, $V:ident, $Emission:ident) => {
+        impl $Light {
+            /// The light's total emission: the integral of its attenuation
+            /// over the sphere of directions, in steradians, without the
+            /// distance fade (which depends on where the light arrives, not
+            /// on how much leaves). Relative error below `2^-48` in `f64`
+            /// (rounded once to `f32` here), against 50-digit quadrature;
+            /// precomputed when the light is built.
+            ///
+            /// ```
+            /// use spotlight::{glam::Vec3, SpotLight};
+            /// // Tightness 0: 2π (vR + (vF − vR)/2), as pbrt-v4 has it.
+            /// let light = SpotLight::new(Vec3::ZERO, Vec3::Z, 30.0, 45.0, 0.0)?;
+            /// let (vr, vf) = (1.0 - 30f64.to_radians().cos(), 1.0 - 45f64.to_radians().cos());
+            /// let want = std::f64::consts::TAU * (vr + (vf - vr) / 2.0);
+            /// assert!((f64::from(light.power()) - want).abs() < 1e-7 * want);
+            /// # Ok::<(), spotlight::Error>(())
+            /// ```
+            pub fn power(&self) -> $F {
+                <$F as Real>::from_f64(self.emission().power())
+            }
+
+            /// A direction from the light distributed exactly as it emits:
+            /// `u[0]` picks the angle from the axis by the inverse of the
+            /// profile's cumulative distribution (monotone in `u[0]`, so
+            /// stratified and low-discrepancy samples keep their
+            /// structure), `u[1]` the azimuth. Coordinates outside
+            /// `[0, 1]` count as the nearer end, NaN as 0.
+            ///
+            /// The inner cone inverts in closed form; the band by the
+            /// safeguarded root finder of the README's "Emission" section.
+            /// The direction is built from the versine, never from a
+            /// cosine near 1, so cones of 0.001° sample as well as wide
+            /// ones; it always lies in the lit region.
+            ///
+            /// This follows the renderer, which lights out to the radius
+            /// when `radius > falloff`; POV-Ray's own photon shooting
+            /// stops at the falloff there.
+            ///
+            /// ```
+            /// use spotlight::{glam::Vec3, SpotLight};
+            /// let light = SpotLight::new(Vec3::ZERO, Vec3::Z, 10.0, 20.0, 7.3)?;
+            /// let ray = light.sample_emission([0.3, 0.8]);
+            /// assert!(ray.direction.z >= 20f32.to_radians().cos()); // inside the cone
+            /// assert!((ray.weight - light.power()).abs() <= 1e-6 * light.power());
+            /// assert!((ray.pdf - light.emission_pdf(ray.direction)).abs() <= 1e-4 * ray.pdf);
+            /// # Ok::<(), spotlight::Error>(())
+            /// ```
+            pub fn sample_emission(&self, u: [$F; 2]) -> $Emission {
+                let e = self.emission();
+                let (v, _) = e.sample_versine(unit(u[0].to_f64()));
+                let model = self.exact_model();
+                let direction = direction_at(model.axis, v, unit(u[1].to_f64()));
+                record!(
+                    $Emission,
+                    $F,
+                    $V,
+                    model.location,
+                    direction,
+                    e.profile(v),
+                    e.power()
+                )
+            }
+
+            /// The density per steradian with which
+            /// [`sample_emission`](Self::sample_emission) draws
+            /// `direction` (any length; it is normalised): the attenuation
+            /// in that direction over [`power`](Self::power). 0 outside
+            /// the lit cone and for a zero or non-finite vector.
+            pub fn emission_pdf(&self, direction: glam::$V) -> $F {
+                let model = self.exact_model();
+                let d = direction.to_array().map(<$F as Real>::to_f64);
+                let pdf = match scaled_squares(d, model.axis) {
+                    Some((len2, k, cross2)) if k > 0.0 => {
+                        // v = 1 − k/|d| = |d × n|² / (|d|(|d| + k)).
+                        let len = libm::sqrt(len2);
+                        self.emission().pdf(cross2 / (len * (len + k)))
+                    }
+                    _ => 0.0,
+                };
+                <$F as Real>::from_f64(pdf)
+            }
+
+            shared_methods!($F, $Emission);
+        }
+    };
+}
+
+/// The emission methods of a cylinder light type.
+macro_rules! cylinder_methods {
+    ($Light:ident, $F:ident, $V:ident, $Emission:ident) => {
+        impl $Light {
+            /// The light's total emission: the integral of its attenuation
+            /// over its cross-section, in scene units squared, without the
+            /// distance fade. Relative error below `2^-48` in `f64`
+            /// (rounded once to `f32` here), against 50-digit quadrature.
+            ///
+            /// ```
+            /// use spotlight::{glam::Vec3, CylinderLight};
+            /// // No band, no tightness: the disc of the falloff, π·2².
+            /// let light = CylinderLight::new(Vec3::ZERO, Vec3::Z, 0.0, 2.0, 0.0)?;
+            /// assert!((light.power() - 4.0 * std::f32::consts::PI).abs() < 1e-5);
+            /// # Ok::<(), spotlight::Error>(())
+            /// ```
+            pub fn power(&self) -> $F {
+                <$F as Real>::from_f64(self.emission().power())
+            }
+
+            /// A ray distributed exactly as the light emits: its `origin`
+            /// on the disc through the location perpendicular to the axis,
+            /// `u[0]` picking the distance from the axis by the inverse of
+            /// the profile's cumulative distribution (monotone in `u[0]`)
+            /// and `u[1]` the azimuth; its `direction` is the axis. `pdf`
+            /// is per unit area. Coordinates outside `[0, 1]` count as the
+            /// nearer end, NaN as 0.
+            ///
+            /// ```
+            /// use spotlight::{glam::Vec3, CylinderLight};
+            /// let light = CylinderLight::new(Vec3::ZERO, Vec3::Z, 1.0, 2.0, 0.0)?;
+            /// let ray = light.sample_emission([0.5, 0.25]);
+            /// assert_eq!(ray.direction, Vec3::Z);
+            /// assert!(ray.origin.z.abs() < 1e-6 && ray.origin.length() < 2.0);
+            /// # Ok::<(), spotlight::Error>(())
+            /// ```
+            pub fn sample_emission(&self, u: [$F; 2]) -> $Emission {
+                let e = self.emission();
+                let (x, _) = e.sample_radius(unit(u[0].to_f64()));
+                let model = self.exact_model();
+                let origin = disc_point(
+                    model.location,
+                    model.axis,
+                    x * e.falloff(),
+                    unit(u[1].to_f64()),
+                );
+                record!(
+                    $Emission,
+                    $F,
+                    $V,
+                    origin,
+                    model.axis,
+                    e.profile(x),
+                    e.power()
+                )
+            }
+
+            /// The density per unit area with which
+            /// [`sample_emission`](Self::sample_emission) draws `origin`:
+            /// the attenuation at its distance from the axis over
+            /// [`power`](Self::power). A point off the disc counts as its
+            /// projection along the axis onto it (the beam is parallel);
+            /// 0 from the falloff on and for a non-finite point.
+            pub fn emission_pdf_at(&self, origin: glam::$V) -> $F {
+                let model = self.exact_model();
+                let o = origin.to_array().map(<$F as Real>::to_f64);
+                let d: [f64; 3] = core::array::from_fn(|i| o[i] - model.location[i]);
+                let e = self.emission();
+                let pdf = if d == [0.0; 3] {
+                    e.pdf(0.0)
+                } else {
+                    match scaled_squares(d, model.axis) {
+                        // ρ = |d| · |d × n| / |d|, from the scaled squares.
+                        Some((len2, _, cross2)) => {
+                            let len = d.iter().fold(0.0_f64, |m, c| libm::hypot(m, *c));
+                            e.pdf(len * libm::sqrt(cross2 / len2) / e.falloff())
+                        }
+                        None => 0.0,
+                    }
+                };
+                <$F as Real>::from_f64(pdf)
+            }
+
+            shared_methods!($F, $Emission);
+        }
+    };
+}
+
+/// The emission methods of a point light type.
+macro_rules! point_methods {
+    ($Light:ident, $F:ident, $V:ident, $Emission:ident) => {
+        impl $Light {
+            /// The light's total emission, `4π` steradians: its
+            /// attenuation is 1 in every direction (without the distance
+            /// fade, which depends on where the light arrives).
+            pub fn power(&self) -> $F {
+                <$F as Real>::from_f64(FOUR_PI)
+            }
+
+            /// A direction distributed uniformly over the sphere: `u[0]`
+            /// picks `cos θ = 1 − 2u[0]` from `+z`, `u[1]` the azimuth;
+            /// `pdf = 1/(4π)`, `weight = 4π`. Coordinates outside
+            /// `[0, 1]` count as the nearer end, NaN as 0.
+            pub fn sample_emission(&self, u: [$F; 2]) -> $Emission {
+                let v = 2.0 * unit(u[0].to_f64());
+                let direction = direction_at([0.0, 0.0, 1.0], v, unit(u[1].to_f64()));
+                record!(
+                    $Emission,
+                    $F,
+                    $V,
+                    self.exact_model().location,
+                    direction,
+                    1.0,
+                    FOUR_PI
+                )
+            }
+
+            /// `1/(4π)` for any nonzero finite `direction`, else 0.
+            pub fn emission_pdf(&self, direction: glam::$V) -> $F {
+                let d = direction.to_array().map(<$F as Real>::to_f64);
+                let pdf = if scaled_squares(d, [0.0, 0.0, 1.0]).is_some() {
+                    1.0 / FOUR_PI
+                } else {
+                    0.0
+                };
+                <$F as Real>::from_f64(pdf)
+            }
+
+            shared_methods!($F, $Emission);
+        }
+    };
+}
+
+spot_methods!(SpotLight, f32, Vec3, Emission);
+spot_methods!(DSpotLight, f64, DVec3, DEmission);
+cylinder_methods!(CylinderLight, f32, Vec3, Emission);
+cylinder_methods!(DCylinderLight, f64, DVec3, DEmission);
+point_methods!(PointLight, f32, Vec3, Emission);
+point_methods!(DPointLight, f64, DVec3, DEmission);

@@ -1,0 +1,153 @@
+//! Emission, for path tracers and photon mappers: how much a light emits
+//! in all ([`power`](crate::SpotLight::power)), rays distributed exactly
+//! as it emits them ([`sample_emission`](crate::SpotLight::sample_emission)),
+//! and their density ([`emission_pdf`](crate::SpotLight::emission_pdf)).
+//!
+//! Everything is computed in `f64` from the versines (or the cylinder's
+//! `ρ / falloff`) the light's attenuation uses, also for the `f32` lights,
+//! whose results are rounded once at the end. The per-light constants are
+//! computed when the light is built (`spot.rs`, `cylinder.rs`); the one
+//! root finder is `solve.rs`.
+#![forbid(unsafe_code)]
+
+mod cylinder;
+mod methods;
+mod solve;
+mod special;
+mod spot;
+
+pub(crate) use cylinder::CylinderEmission;
+pub(crate) use spot::SpotEmission;
+
+/// Generates the emission record of one float width.
+macro_rules! emission_record {
+    ($(#[$meta:meta])* $Emission:ident, $F:ident, $V:ident) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct $Emission {
+            /// Where the ray starts: the light's location for spot and
+            /// point lights, a point on the disc through the location
+            /// (perpendicular to the axis) for a cylinder light.
+            pub origin: glam::$V,
+            /// The ray's unit direction: from the location for spot and
+            /// point lights, the axis for a cylinder light.
+            pub direction: glam::$V,
+            /// The density the ray was drawn with: per steradian of
+            /// `direction` for spot and point lights, per unit area of
+            /// `origin` (scene units²) for a cylinder light.
+            pub pdf: $F,
+            /// The light's attenuation along the ray, divided by `pdf`:
+            /// the ray's weight in a photon map or a light path, without
+            /// the light's colour or distance fade. Sampling is exact
+            /// importance sampling, so this is the light's `power()` for
+            /// every ray (also where the attenuation and `pdf` underflow
+            /// to 0, in the last `2^-53` of the sample's range).
+            pub weight: $F,
+        }
+    };
+}
+
+emission_record! {
+    /// One ray drawn from a light's emission, in `f32`: see
+    /// [`SpotLight::sample_emission`](crate::SpotLight::sample_emission).
+    Emission, f32, Vec3
+}
+
+emission_record! {
+    /// One ray drawn from a light's emission, in `f64`: the twin of
+    /// [`Emission`].
+    DEmission, f64, DVec3
+}
+
+/// An orthonormal frame `(t1, t2, n)` around the unit vector `n`, without
+/// a branch on which component is small (the construction of Duff et al.,
+/// "Building an orthonormal basis, revisited", 2017).
+pub(crate) fn frame(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let sign = libm::copysign(1.0, n[2]);
+    let a = -1.0 / (sign + n[2]);
+    let b = n[0] * n[1] * a;
+    (
+        [1.0 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]],
+        [b, sign + n[1] * n[1] * a, -n[1]],
+    )
+}
+
+/// The unit vector at versine `v` from `n` and azimuth `2π·u` in the frame
+/// `(t1, t2)`: `sin θ = √(v(2 − v))`, `cos θ = 1 − v`, never through a
+/// cosine near 1.
+pub(crate) fn direction_at(n: [f64; 3], v: f64, u: f64) -> [f64; 3] {
+    let (t1, t2) = frame(n);
+    let sin = libm::sqrt(v * (2.0 - v));
+    let cos = 1.0 - v;
+    let (s, c) = libm::sincos(core::f64::consts::TAU * u);
+    core::array::from_fn(|i| sin * (c * t1[i] + s * t2[i]) + cos * n[i])
+}
+
+/// The point at `ρ` from `location` in the plane through it perpendicular
+/// to `n`, at azimuth `2π·u`.
+pub(crate) fn disc_point(location: [f64; 3], n: [f64; 3], rho: f64, u: f64) -> [f64; 3] {
+    let (t1, t2) = frame(n);
+    let (s, c) = libm::sincos(core::f64::consts::TAU * u);
+    core::array::from_fn(|i| location[i] + rho * (c * t1[i] + s * t2[i]))
+}
+
+/// A sample coordinate in `[0, 1]`: values outside are taken to the
+/// nearer end, NaN to 0.
+pub(crate) fn unit(u: f64) -> f64 {
+    if u >= 0.0 {
+        u.min(1.0)
+    } else {
+        0.0
+    }
+}
+
+/// `(|d|², d·n, |d × n|²)` of `d` scaled by a power of two that keeps
+/// every square finite and normal; `None` for a zero or non-finite `d`.
+/// Only ratios of these are used.
+pub(crate) fn scaled_squares(d: [f64; 3], n: [f64; 3]) -> Option<(f64, f64, f64)> {
+    let big = d.iter().fold(0.0_f64, |m, c| m.max(libm::fabs(*c)));
+    if !(big > 0.0 && big.is_finite()) {
+        return None;
+    }
+    let scale = libm::ldexp(1.0, -libm::ilogb(big));
+    let d = d.map(|c| c * scale);
+    let k = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+    let cross = [
+        d[1] * n[2] - d[2] * n[1],
+        d[2] * n[0] - d[0] * n[2],
+        d[0] * n[1] - d[1] * n[0],
+    ];
+    let len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    Some((
+        len2,
+        k,
+        cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2],
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_frame_is_orthonormal() {
+        for n in [
+            [0.0, 0.0, 1.0],
+            [0.0, 0.0, -1.0],
+            [0.6, 0.0, 0.8],
+            [0.48, -0.6, -0.64],
+        ] {
+            let (t1, t2) = frame(n);
+            let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+            for (a, b, want) in [
+                (t1, t1, 1.0),
+                (t2, t2, 1.0),
+                (t1, t2, 0.0),
+                (t1, n, 0.0),
+                (t2, n, 0.0),
+            ] {
+                assert!((dot(a, b) - want).abs() < 1e-15, "{n:?}");
+            }
+        }
+    }
+}

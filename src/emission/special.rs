@@ -1,0 +1,110 @@
+//! Small numerical tools the emission formulas share, in `f64`.
+
+/// `x^t` from `ln x`: `exp(t · ln x)`, with `x^0 = 1` even at `x = 0`
+/// (where `0 · ln 0` would be NaN).
+#[inline]
+pub(crate) fn pow_ln(ln_x: f64, t: f64) -> f64 {
+    if t == 0.0 {
+        1.0
+    } else {
+        libm::exp(t * ln_x)
+    }
+}
+
+/// `1 − x^t` from `ln x`, without cancellation when `x^t` is near 1:
+/// `−expm1(t · ln x)`; 0 for `t = 0`.
+#[inline]
+pub(crate) fn one_minus_pow_ln(ln_x: f64, t: f64) -> f64 {
+    if t == 0.0 {
+        0.0
+    } else {
+        -libm::expm1(t * ln_x)
+    }
+}
+
+/// `ln(1 + y) − y`, for `y >= −1`, with full relative precision near 0
+/// (where the difference cancels): from `s = y / (2 + y)`,
+/// `ln(1 + y) = 2·atanh(s)`, so `ln(1 + y) − y = −y²/(2 + y) + 2(s³/3 + s⁵/5 + …)`,
+/// every term of one sign. Used for `|s| <= 1/2`; elsewhere the plain
+/// difference has no cancellation.
+pub(crate) fn log1pmx(y: f64) -> f64 {
+    if !(-2.0 / 3.0..=2.0).contains(&y) {
+        return libm::log1p(y) - y;
+    }
+    let s = y / (2.0 + y);
+    let s2 = s * s;
+    // 2 Σ_{k>=1} s^(2k+1)/(2k+1): |s| <= 1/2, so term k is below
+    // 4^-k / (2k+1) of s; 26 terms reach 2^-56 of the first.
+    let mut power = s * s2;
+    let mut tail = 0.0;
+    let mut k = 1.0;
+    while k < 60.0 {
+        let term = power / (2.0 * k + 1.0);
+        tail += term;
+        if libm::fabs(term) <= libm::fabs(tail) * 1.4e-17 {
+            break;
+        }
+        power *= s2;
+        k += 1.0;
+    }
+    -y * y / (2.0 + y) + 2.0 * tail
+}
+
+/// A compensated (Neumaier) running sum: the rounding of every addition
+/// is kept and added back at the end, so a sum of terms of mixed signs is
+/// as good as its largest partial sums allow, not worse by the number of
+/// terms.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Sum {
+    sum: f64,
+    compensation: f64,
+}
+
+impl Sum {
+    #[inline]
+    pub(crate) fn add(&mut self, x: f64) {
+        let t = self.sum + x;
+        if libm::fabs(self.sum) >= libm::fabs(x) {
+            self.compensation += (self.sum - t) + x;
+        } else {
+            self.compensation += (x - t) + self.sum;
+        }
+        self.sum = t;
+    }
+
+    #[inline]
+    pub(crate) fn value(&self) -> f64 {
+        self.sum + self.compensation
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log1pmx_matches_the_plain_difference_away_from_zero() {
+        for y in [-0.9, -0.5, 0.3, 1.5, 3.0] {
+            let plain = libm::log1p(y) - y;
+            assert!((log1pmx(y) - plain).abs() <= 1e-15 * plain.abs(), "{y}");
+        }
+    }
+
+    #[test]
+    fn log1pmx_keeps_relative_precision_near_zero() {
+        // ln(1 + y) − y = −y²/2 + y³/3 − …
+        for y in [1e-9, -1e-9, 1e-5] {
+            let series = -y * y / 2.0 + y * y * y / 3.0 - y * y * y * y / 4.0;
+            assert!((log1pmx(y) - series).abs() <= 1e-15 * series.abs(), "{y}");
+        }
+    }
+
+    #[test]
+    fn compensated_sum_recovers_what_plain_addition_loses() {
+        let mut s = Sum::default();
+        for x in [1.0, 1e-17, -1.0, 1e-17] {
+            s.add(x);
+        }
+        assert_eq!(s.value(), 2e-17);
+    }
+}
