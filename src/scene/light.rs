@@ -5,7 +5,10 @@ use super::reach::{self, Reach, ReachInputs};
 use crate::error::Error;
 use crate::lights::attenuation::Attenuation;
 use crate::real::KernelReal;
-use crate::{CylinderLight, DCylinderLight, DPointLight, DSpotLight, PointLight, SpotLight};
+use crate::{
+    CylinderLight, DCylinderLight, DEmission, DPointLight, DSpotLight, Emission, PointLight,
+    SpotLight,
+};
 
 /// What a light set needs of its lights, in one float type.
 pub(crate) trait SceneLight: Copy + Send + Sync {
@@ -13,6 +16,8 @@ pub(crate) trait SceneLight: Copy + Send + Sync {
     type F: KernelReal;
     /// Its reach at `cutoff`.
     fn reach(&self, cutoff: f64) -> Reach;
+    /// Its total emission, without fade (see the lights' `power`).
+    fn power(&self) -> f64;
     /// The attenuation at structure-of-arrays points (equal lengths).
     fn attenuate(&self, xs: &[Self::F], ys: &[Self::F], zs: &[Self::F], out: &mut [Self::F]);
     /// Adds `color · a · max(0, N·L)` to `acc`, point by point.
@@ -30,7 +35,7 @@ pub(crate) trait SceneLight: Copy + Send + Sync {
 macro_rules! light_enum {
     (
         $(#[$meta:meta])*
-        $Light:ident, $F:ident, $V:ident, $Spot:ident, $Cylinder:ident, $Point:ident
+        $Light:ident, $F:ident, $V:ident, $Emission:ident, $Spot:ident, $Cylinder:ident, $Point:ident
     ) => {
         $(#[$meta])*
         #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,6 +95,27 @@ macro_rules! light_enum {
                 self.inner().intensity_batch(xs, ys, zs, out)
             }
 
+            /// The light's total emission, without fade: steradians for
+            /// spot and point lights, scene units² for a cylinder light
+            /// (see [`SpotLight::power`](crate::SpotLight::power)).
+            pub fn power(&self) -> $F {
+                match self {
+                    $Light::Spot(l) => l.power(),
+                    $Light::Cylinder(l) => l.power(),
+                    $Light::Point(l) => l.power(),
+                }
+            }
+
+            /// A ray drawn from the light's emission (see
+            /// [`SpotLight::sample_emission`](crate::SpotLight::sample_emission)).
+            pub fn sample_emission(&self, u: [$F; 2]) -> $Emission {
+                match self {
+                    $Light::Spot(l) => l.sample_emission(u),
+                    $Light::Cylinder(l) => l.sample_emission(u),
+                    $Light::Point(l) => l.sample_emission(u),
+                }
+            }
+
             /// Where the light is.
             pub fn location(&self) -> glam::$V {
                 match self {
@@ -134,6 +160,14 @@ macro_rules! light_enum {
 
         impl SceneLight for $Light {
             type F = $F;
+
+            fn power(&self) -> f64 {
+                match self {
+                    $Light::Spot(l) => l.emission().power(),
+                    $Light::Cylinder(l) => l.emission().power(),
+                    $Light::Point(_) => 4.0 * core::f64::consts::PI,
+                }
+            }
 
             fn reach(&self, cutoff: f64) -> Reach {
                 let inputs = |fade| ReachInputs {
@@ -201,12 +235,12 @@ light_enum! {
     /// assert_eq!(light.intensity(Vec3::X), 1.0);
     /// # Ok::<(), spotlight::Error>(())
     /// ```
-    Light, f32, Vec3, SpotLight, CylinderLight, PointLight
+    Light, f32, Vec3, Emission, SpotLight, CylinderLight, PointLight
 }
 
 light_enum! {
     /// Any light of a [`DLightSet`](crate::DLightSet): the `f64` twin of
     /// [`Light`], over [`DSpotLight`], [`DCylinderLight`] and
     /// [`DPointLight`].
-    DLight, f64, DVec3, DSpotLight, DCylinderLight, DPointLight
+    DLight, f64, DVec3, DEmission, DSpotLight, DCylinderLight, DPointLight
 }

@@ -13,9 +13,11 @@
 //!
 //! The layers: `reach` (what a light reaches), `bounds` (boxes against
 //! cones, cylinders and spheres), `bvh` (the hierarchy), `light` (the
-//! light enums), `set` (the sets and the tile loop).
+//! light enums), `alias` (choosing a light by power), `set` (the sets and
+//! the tile loop).
 #![forbid(unsafe_code)]
 
+mod alias;
 mod bounds;
 mod bvh;
 mod light;
@@ -181,6 +183,29 @@ macro_rules! light_set {
                 Ok(())
             }
 
+            /// A light chosen with probability proportional to its
+            /// [`power`](Light::power) times the luminance of its colour
+            /// (Rec. 709: `0.2126 r + 0.7152 g + 0.0722 b`), for `u` in
+            /// `[0, 1]` (outside counts as the nearer end, NaN as 0), and
+            /// that probability: what a path tracer or photon mapper picks
+            /// a light with before it samples the light's emission. Constant
+            /// time (an alias table, built on the first call after a push,
+            /// in `O(N)`). If every light is black, each has probability
+            /// `1/N`; an empty set returns probability 0 and the id of
+            /// index 0, which [`get`](Self::get) rejects.
+            ///
+            /// See the example on [`LightSet`](crate::LightSet).
+            pub fn sample_light(&self, u: $F) -> (LightId, $F) {
+                let (id, p) = self.core.sample_light(crate::real::Real::to_f64(u));
+                (id, <$F as crate::real::Real>::from_f64(p))
+            }
+
+            /// The probability with which [`sample_light`](Self::sample_light)
+            /// picks the light `id` (0 for an id the set does not have).
+            pub fn light_pdf(&self, id: LightId) -> $F {
+                <$F as crate::real::Real>::from_f64(self.core.light_pdf(id))
+            }
+
             /// The culling `shade_points` does for `points`, alone: how
             /// many lights its tiles would be shaded with. For timing the
             /// culling's share in benches; not part of the stable API.
@@ -263,6 +288,27 @@ light_set! {
     /// # let mut shaded = [Vec3::ZERO; 3];
     /// # set.shade_points(&tile, &normals, &mut shaded)?;
     /// # assert_eq!(color, shaded);
+    /// # Ok::<(), spotlight::Error>(())
+    /// ```
+    ///
+    /// For a path tracer or photon mapper, a set also picks a light in
+    /// proportion to its power and colour, and each light samples its own
+    /// emission:
+    ///
+    /// ```
+    /// use spotlight::{glam::Vec3, Light, LightSet, PointLight, SpotLight};
+    /// let mut set = LightSet::new();
+    /// let spot = set.push(SpotLight::new(Vec3::new(0.0, 0.0, 10.0), Vec3::ZERO, 20.0, 30.0, 0.0)?, Vec3::ONE)?;
+    /// let point = set.push(PointLight::new(Vec3::new(3.0, 0.0, 4.0))?, Vec3::splat(0.5))?;
+    /// let (id, p) = set.sample_light(0.3);
+    /// assert_eq!(p, set.light_pdf(id));
+    /// // Power times luminance: the point light's 4π · 0.5 against the spot's cone.
+    /// let spot_weight = set.get(spot).unwrap().power();
+    /// let point_weight = set.get(point).unwrap().power() * 0.5;
+    /// assert!((set.light_pdf(point) - point_weight / (spot_weight + point_weight)).abs() < 1e-6);
+    /// let ray = set.get(id).unwrap().sample_emission([0.5, 0.5]);
+    /// let photon_power = set.color(id).unwrap() * (ray.weight / p);
+    /// # let _ = photon_power;
     /// # Ok::<(), spotlight::Error>(())
     /// ```
     ///

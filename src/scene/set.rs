@@ -8,6 +8,7 @@ use core::ops::Range;
 use std::sync::OnceLock;
 use std::vec::Vec;
 
+use super::alias::Alias;
 use super::bounds::Aabb;
 use super::bvh::{reach_meets_ball, Bvh};
 use super::light::SceneLight;
@@ -80,6 +81,8 @@ pub(crate) struct Core<L: SceneLight> {
     cutoff: f64,
     /// Built on the first query after a push.
     hierarchy: OnceLock<Bvh>,
+    /// Built on the first light sample after a push.
+    alias: OnceLock<Alias>,
 }
 
 /// One tile's points and normals as structure-of-arrays, padded to whole
@@ -107,6 +110,7 @@ impl<L: SceneLight> Core<L> {
             reaches: Vec::new(),
             cutoff,
             hierarchy: OnceLock::new(),
+            alias: OnceLock::new(),
         })
     }
 
@@ -130,6 +134,7 @@ impl<L: SceneLight> Core<L> {
         self.lights.push(light);
         self.colors.push(color);
         self.hierarchy = OnceLock::new();
+        self.alias = OnceLock::new();
         Ok(LightId(id))
     }
 
@@ -153,12 +158,41 @@ impl<L: SceneLight> Core<L> {
         self.hierarchy.get_or_init(|| Bvh::build(&self.reaches))
     }
 
-    /// Bytes held per light, the hierarchy included (built if stale).
+    /// The alias table over power × luminance, built now if stale.
+    fn alias(&self) -> &Alias {
+        self.alias.get_or_init(|| {
+            let weights: Vec<f64> = self
+                .lights
+                .iter()
+                .zip(&self.colors)
+                .map(|(light, c)| {
+                    let [r, g, b] = c.map(Real::to_f64);
+                    light.power() * (0.2126 * r + 0.7152 * g + 0.0722 * b)
+                })
+                .collect();
+            Alias::new(&weights)
+        })
+    }
+
+    pub(crate) fn sample_light(&self, u: f64) -> (LightId, f64) {
+        match self.alias().sample(u) {
+            Some((i, p)) => (LightId(i as u32), p),
+            None => (LightId(0), 0.0),
+        }
+    }
+
+    pub(crate) fn light_pdf(&self, id: LightId) -> f64 {
+        self.alias().pmf(id.index())
+    }
+
+    /// Bytes held per light, the hierarchy included (built if stale; the
+    /// alias table counts once it is built).
     pub(crate) fn memory(&self) -> usize {
         self.lights.capacity() * core::mem::size_of::<L>()
             + self.colors.capacity() * core::mem::size_of::<[L::F; 3]>()
             + self.reaches.capacity() * core::mem::size_of::<Reach>()
             + self.hierarchy().memory()
+            + self.alias.get().map_or(0, Alias::memory)
     }
 
     /// The lights that may reach the box, sorted by id.
