@@ -20,6 +20,7 @@
 //!
 //! The power is `2π falloff² (P_in + P_band)`.
 
+use super::math;
 use super::solve::{self, Mass, Target};
 use super::special::{log1pmx, pow_ln};
 
@@ -60,7 +61,7 @@ impl CylinderEmission {
         if band {
             let r0 = radius / falloff;
             light.r0 = r0;
-            light.b_m = pow_ln(libm::log1p(-r0), m);
+            light.b_m = pow_ln(math::log1p(-r0), m);
             light.p_in = light.inner_below(r0);
             light.p_band = light.b_m * light.b_form(1.0) / ((t + 3.0) * (t + 4.0) * (t + 5.0));
         }
@@ -82,7 +83,7 @@ impl CylinderEmission {
         if !(0.0..1.0).contains(&x) {
             return 0.0;
         }
-        let tilt = pow_ln(libm::log1p(-x), self.tightness);
+        let tilt = pow_ln(math::log1p(-x), self.tightness);
         if !self.band || x <= self.r0 {
             return tilt;
         }
@@ -131,7 +132,7 @@ impl CylinderEmission {
     fn inner_below(&self, x: f64) -> f64 {
         let m = self.tightness + 1.0;
         let lambda = log1pmx(m * x) + m * log1pmx(-x);
-        -libm::expm1(lambda) / (m * (m + 1.0))
+        -math::expm1(lambda) / (m * (m + 1.0))
     }
 
     fn inner_state(&self, x: f64) -> Mass {
@@ -142,12 +143,12 @@ impl CylinderEmission {
             (self.p_in - below).max(0.0)
         } else {
             let y = 1.0 - x;
-            pow_ln(libm::log(y), m) * (1.0 + m * x) / (m * (m + 1.0))
+            pow_ln(math::log(y), m) * (1.0 + m * x) / (m * (m + 1.0))
         };
         Mass {
             below,
             above,
-            density: x * pow_ln(libm::log1p(-x), t),
+            density: x * pow_ln(math::log1p(-x), t),
             above_rounding: if self.band {
                 2.0 * f64::EPSILON * self.p_in
             } else {
@@ -164,7 +165,7 @@ impl CylinderEmission {
             libm::sqrt(2.0 * target.below).min(0.5 * self.r0)
         } else {
             let m = self.tightness + 1.0;
-            1.0 - libm::pow(m * target.above, 1.0 / m)
+            1.0 - math::pow(m * target.above, 1.0 / m)
         }
     }
 
@@ -183,23 +184,23 @@ impl CylinderEmission {
     fn band_state(&self, eta: f64) -> Mass {
         let t = self.tightness;
         let b = 1.0 - self.r0;
-        let below = self.b_m * pow_ln(libm::log(eta), t + 3.0) * self.b_form(eta)
+        let below = self.b_m * pow_ln(math::log(eta), t + 3.0) * self.b_form(eta)
             / ((t + 3.0) * (t + 4.0) * (t + 5.0));
         // dC/dη = b · x (bη)^t η²(3 − 2η), x = 1 − bη.
         let x = 1.0 - b * eta;
-        let density = b * x * pow_ln(libm::log(b * eta), t) * eta * eta * (3.0 - 2.0 * eta);
+        let density = b * x * pow_ln(math::log(b * eta), t) * eta * eta * (3.0 - 2.0 * eta);
         Mass {
             below,
             above: (self.p_band - below).max(0.0),
             density,
-            above_rounding: 2.0 * f64::EPSILON * self.p_band,
+            above_rounding: 8.0 * f64::EPSILON * self.p_band,
         }
     }
 
     /// A start for the band: `C(η) ≈ P_band · η^(t+3)` near the rim.
     fn band_start(&self, target: Target) -> f64 {
         let total = target.below + target.above;
-        libm::pow(target.below / total, 1.0 / (self.tightness + 3.0))
+        math::pow(target.below / total, 1.0 / (self.tightness + 3.0))
     }
 }
 

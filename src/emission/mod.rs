@@ -11,6 +11,7 @@
 #![forbid(unsafe_code)]
 
 mod cylinder;
+mod math;
 mod methods;
 mod solve;
 mod special;
@@ -79,7 +80,7 @@ pub(crate) fn direction_at(n: [f64; 3], v: f64, u: f64) -> [f64; 3] {
     let (t1, t2) = frame(n);
     let sin = libm::sqrt(v * (2.0 - v));
     let cos = 1.0 - v;
-    let (s, c) = libm::sincos(core::f64::consts::TAU * u);
+    let (s, c) = math::sincos(core::f64::consts::TAU * u);
     core::array::from_fn(|i| sin * (c * t1[i] + s * t2[i]) + cos * n[i])
 }
 
@@ -87,7 +88,7 @@ pub(crate) fn direction_at(n: [f64; 3], v: f64, u: f64) -> [f64; 3] {
 /// to `n`, at azimuth `2π·u`.
 pub(crate) fn disc_point(location: [f64; 3], n: [f64; 3], rho: f64, u: f64) -> [f64; 3] {
     let (t1, t2) = frame(n);
-    let (s, c) = libm::sincos(core::f64::consts::TAU * u);
+    let (s, c) = math::sincos(core::f64::consts::TAU * u);
     core::array::from_fn(|i| location[i] + rho * (c * t1[i] + s * t2[i]))
 }
 
@@ -149,5 +150,68 @@ mod tests {
                 assert!((dot(a, b) - want).abs() < 1e-15, "{n:?}");
             }
         }
+    }
+}
+
+/// The root finder's iteration counts over a sweep of lights and sample
+/// coordinates: the figures the README's "Emission" section quotes
+/// (`cargo test --lib emission::iterations -- --nocapture`).
+#[cfg(test)]
+mod iterations {
+    use super::{CylinderEmission, SpotEmission};
+    use std::println;
+
+    /// Mean and maximum iterations over `n` evenly spread `u` (band
+    /// samples only: the closed forms take none).
+    fn sweep(sample: impl Fn(f64) -> u32, n: u32) -> (f64, u32, u32) {
+        let (mut sum, mut max, mut count) = (0u64, 0, 0);
+        for i in 0..=n {
+            let steps = sample(f64::from(i) / f64::from(n));
+            if steps > 0 {
+                sum += u64::from(steps);
+                count += 1;
+                max = max.max(steps);
+            }
+        }
+        (sum as f64 / f64::from(count.max(1)), max, count)
+    }
+
+    #[test]
+    fn the_root_finder_converges_in_a_few_steps() {
+        let mut worst = 0;
+        let (mut total, mut samples) = (0.0, 0u32);
+        for radius in [0.001_f64, 0.1, 1.0, 10.0, 30.0, 60.0, 89.0] {
+            for ratio in [1.0001, 1.01, 1.5, 2.0, 10.0] {
+                for t in [0.0, 0.5, 1.0, 7.3, 100.0, 1000.0] {
+                    let falloff = (radius * ratio).min(120.0);
+                    let e = SpotEmission::new(radius, falloff, t);
+                    let (mean, max, count) = sweep(|u| e.sample_versine(u).1, 4000);
+                    worst = worst.max(max);
+                    total += mean * f64::from(count);
+                    samples += count;
+                }
+            }
+        }
+        println!(
+            "SUMMARY iterations spot band: mean {:.2}, max {worst}",
+            total / f64::from(samples)
+        );
+        assert!(worst <= 12, "spot band: {worst} iterations");
+        let mut worst = 0;
+        let (mut total, mut samples) = (0.0, 0u32);
+        for ratio in [0.0, 1e-5, 0.001, 0.3, 0.75, 0.99999, 1.5] {
+            for t in [0.0, 0.5, 1.0, 7.3, 100.0, 1000.0] {
+                let e = CylinderEmission::new(ratio, 1.0, t);
+                let (mean, max, count) = sweep(|u| e.sample_radius(u).1, 4000);
+                worst = worst.max(max);
+                total += mean * f64::from(count);
+                samples += count;
+            }
+        }
+        println!(
+            "SUMMARY iterations cylinder: mean {:.2}, max {worst}",
+            total / f64::from(samples)
+        );
+        assert!(worst <= 12, "cylinder: {worst} iterations");
     }
 }

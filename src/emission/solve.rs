@@ -11,12 +11,18 @@
 //! mass behaves like `e^κ`, and Newton's method on `M` slows to linear
 //! convergence (ratio `1 − 1/κ`). So every step here is Newton's method on
 //! `ln M` against `ln e`, measured from the end the target is nearer to:
-//! exact for a pure power, quadratic elsewhere. A step that leaves the
-//! bracket of known signs is replaced by bisection (geometric when the
+//! exact for a pure power, quadratic elsewhere. Where the density falls
+//! off faster than any power (a large tightness makes it nearly
+//! exponential) that step can overshoot; then a plain Newton step on `M`
+//! is tried. A step that leaves the
+//! bracket of known signs and a Newton step that does too are replaced by
+//! bisection (geometric when the
 //! bracket spans more than a factor of 4), so the iteration always
 //! converges; it stops when the step is below two units in the last place
 //! of `e` (or of its distance to `end`), when the residual is below the
 //! rounding of the masses, or after [`MAX_STEPS`].
+
+use super::math;
 
 /// At most this many evaluations of the mass per inversion. The measured
 /// mean and maximum are in the README's "Emission" section; this cap is
@@ -95,12 +101,12 @@ pub(crate) fn invert(
         // Newton on ln(mass) against ln(distance from the nearer end).
         let (raw, scale) = if from_start {
             let kappa = e * m.density / m.below;
-            (e * libm::exp(libm::log(target.below / m.below) / kappa), e)
+            (e * math::exp(math::log(target.below / m.below) / kappa), e)
         } else {
             let d = end - e;
             let kappa = d * m.density / m.above;
             (
-                end - d * libm::exp(libm::log(target.above / m.above) / kappa),
+                end - d * math::exp(math::log(target.above / m.above) / kappa),
                 d,
             )
         };
@@ -109,12 +115,20 @@ pub(crate) fn invert(
         if libm::fabs(raw - e) <= 2.0 * f64::EPSILON * scale {
             return (raw.clamp(lo, hi), step);
         }
+        let previous = e;
         e = if raw > lo && raw < hi {
             raw
         } else {
-            split(lo, hi, from_start, end)
+            let newton = e - residual / m.density;
+            if newton > lo && newton < hi {
+                newton
+            } else {
+                split(lo, hi, from_start, end)
+            }
         };
-        if hi - lo <= 2.0 * f64::EPSILON * hi {
+        // The bracket has collapsed to a few ulps (where the mass's own
+        // rounding makes it non-monotone at the last bit).
+        if e == previous || hi - lo <= 4.0 * f64::EPSILON * hi {
             return (e, step);
         }
     }
@@ -152,9 +166,9 @@ mod tests {
     /// A pure power mass e^k on [0, 1]: the log-log step is exact.
     fn power(k: f64) -> impl Fn(f64) -> Mass {
         move |e: f64| Mass {
-            below: libm::pow(e, k),
-            above: 1.0 - libm::pow(e, k),
-            density: k * libm::pow(e, k - 1.0),
+            below: math::pow(e, k),
+            above: 1.0 - math::pow(e, k),
+            density: k * math::pow(e, k - 1.0),
             above_rounding: f64::EPSILON,
         }
     }
@@ -174,7 +188,7 @@ mod tests {
                 );
                 // The mass at the root is the target, to the rounding of
                 // e (one ulp, k ulps of e^k) and of the residual test.
-                let error = (libm::pow(e, k) / want - 1.0).abs();
+                let error = (math::pow(e, k) / want - 1.0).abs();
                 assert!(
                     error <= (k + 4.0) * 2.0 * f64::EPSILON,
                     "{k} {want}: {e}, mass off by {error:e}"

@@ -1,5 +1,7 @@
 //! Small numerical tools the emission formulas share, in `f64`.
 
+use super::math;
+
 /// `x^t` from `ln x`: `exp(t · ln x)`, with `x^0 = 1` even at `x = 0`
 /// (where `0 · ln 0` would be NaN).
 #[inline]
@@ -7,7 +9,7 @@ pub(crate) fn pow_ln(ln_x: f64, t: f64) -> f64 {
     if t == 0.0 {
         1.0
     } else {
-        libm::exp(t * ln_x)
+        math::exp(t * ln_x)
     }
 }
 
@@ -18,23 +20,23 @@ pub(crate) fn one_minus_pow_ln(ln_x: f64, t: f64) -> f64 {
     if t == 0.0 {
         0.0
     } else {
-        -libm::expm1(t * ln_x)
+        -math::expm1(t * ln_x)
     }
 }
 
 /// `ln(1 + y) − y`, for `y >= −1`, with full relative precision near 0
 /// (where the difference cancels): from `s = y / (2 + y)`,
 /// `ln(1 + y) = 2·atanh(s)`, so `ln(1 + y) − y = −y²/(2 + y) + 2(s³/3 + s⁵/5 + …)`,
-/// every term of one sign. Used for `|s| <= 1/2`; elsewhere the plain
-/// difference has no cancellation.
+/// every term of one sign. Used for `|s| <= 1/4` (`−0.4 <= y <= 2/3`);
+/// beyond, the plain difference cancels by less than a factor of 5.
 pub(crate) fn log1pmx(y: f64) -> f64 {
-    if !(-2.0 / 3.0..=2.0).contains(&y) {
-        return libm::log1p(y) - y;
+    if !(-0.4..=2.0 / 3.0).contains(&y) {
+        return math::log1p(y) - y;
     }
     let s = y / (2.0 + y);
     let s2 = s * s;
-    // 2 Σ_{k>=1} s^(2k+1)/(2k+1): |s| <= 1/2, so term k is below
-    // 4^-k / (2k+1) of s; 26 terms reach 2^-56 of the first.
+    // 2 Σ_{k>=1} s^(2k+1)/(2k+1): |s| <= 1/4, so term k is below
+    // 16^-k / (2k+1) of s; 14 terms reach 2^-56 of the first.
     let mut power = s * s2;
     let mut tail = 0.0;
     let mut k = 1.0;
@@ -85,7 +87,7 @@ mod tests {
     #[test]
     fn log1pmx_matches_the_plain_difference_away_from_zero() {
         for y in [-0.9, -0.5, 0.3, 1.5, 3.0] {
-            let plain = libm::log1p(y) - y;
+            let plain = math::log1p(y) - y;
             assert!((log1pmx(y) - plain).abs() <= 1e-15 * plain.abs(), "{y}");
         }
     }

@@ -32,6 +32,7 @@
 //! up to 1000, where the textbook antiderivative in cosines, whose terms
 //! are about `1/(w(t + 1))³` times the result, loses everything.
 
+use super::math;
 use super::solve::{self, Mass, Target};
 use super::special::{one_minus_pow_ln, pow_ln, Sum};
 use crate::curves::angle::cos_and_versine_deg;
@@ -85,7 +86,7 @@ impl SpotEmission {
         let t = tightness;
         let cap = |edge: f64| {
             // edge = 1: log1p(−1) = −inf, so E = 1 (the whole hemisphere).
-            let e_r = one_minus_pow_ln(libm::log1p(-edge), t + 1.0);
+            let e_r = one_minus_pow_ln(math::log1p(-edge), t + 1.0);
             SpotEmission {
                 shape: Shape::Cap,
                 tightness: t,
@@ -109,7 +110,7 @@ impl SpotEmission {
         if v_f <= v_r {
             return cap(v_r);
         }
-        let ln_c_r = libm::log1p(-v_r);
+        let ln_c_r = math::log1p(-v_r);
         let e_r = one_minus_pow_ln(ln_c_r, t + 1.0);
         let c_r_t = pow_ln(ln_c_r, t);
         let w = v_f - v_r;
@@ -127,7 +128,7 @@ impl SpotEmission {
             e_r,
             c_r_t,
             j: 0.0,
-            tilt_mass: one_minus_pow_ln(libm::log1p(-(a * q_max).min(1.0)), t + 1.0),
+            tilt_mass: one_minus_pow_ln(math::log1p(-(a * q_max).min(1.0)), t + 1.0),
             p_in: e_r / (t + 1.0),
             p_band: 0.0,
             p_c: 0.0,
@@ -151,14 +152,14 @@ impl SpotEmission {
         }
         let t = self.tightness;
         if v <= self.v_r {
-            return pow_ln(libm::log1p(-v), t);
+            return pow_ln(math::log1p(-v), t);
         }
         if self.shape == Shape::Cap || v >= self.v_f {
             return 0.0;
         }
         let q = (v - self.v_r) / self.w;
         let p = 1.0 - q;
-        pow_ln(libm::log1p(-v), t) * (p * p * (1.0 + 2.0 * q))
+        pow_ln(math::log1p(-v), t) * (p * p * (1.0 + 2.0 * q))
     }
 
     /// The density over solid angle at versine `v`.
@@ -179,7 +180,7 @@ impl SpotEmission {
             } else {
                 mass / self.p_in
             };
-            let v = -libm::expm1(libm::log1p(-tau * self.e_r) / (t + 1.0));
+            let v = -math::expm1(math::log1p(-tau * self.e_r) / (t + 1.0));
             return (clamp_lit(v, self.v_r), 0);
         }
         // The band, in units of G: wanted mass inside q and outside it.
@@ -205,7 +206,9 @@ impl SpotEmission {
             below,
             above: (self.j - below).max(0.0),
             density,
-            above_rounding: 2.0 * f64::EPSILON * self.j,
+            // G carries a few ulps of its own (the series and the
+            // antiderivative amplify rounding by at most about 5).
+            above_rounding: 16.0 * f64::EPSILON * self.j,
         }
     }
 
@@ -219,7 +222,7 @@ impl SpotEmission {
         let total = target.below + target.above;
         let (tau, rest) = (target.below / total, target.above / total);
         let t = self.tightness;
-        let tilt = -libm::expm1(libm::log1p(-tau * self.tilt_mass) / (t + 1.0)) / self.a;
+        let tilt = -math::expm1(math::log1p(-tau * self.tilt_mass) / (t + 1.0)) / self.a;
         if self.q_max < 1.0 {
             return tilt.min(self.q_max);
         }
@@ -232,7 +235,7 @@ impl SpotEmission {
             }
             q
         } else {
-            let mut p = libm::cbrt(0.5 * rest);
+            let mut p = math::cbrt(0.5 * rest);
             for _ in 0..3 {
                 let f = p * p * p * (2.0 - p) - rest;
                 p -= f / (p * p * (6.0 - 4.0 * p));
@@ -246,10 +249,13 @@ impl SpotEmission {
     pub(crate) fn band_mass(&self, q: f64) -> (f64, f64) {
         let (t, a) = (self.tightness, self.a);
         let x = a * q;
-        let ln_r = libm::log1p(-x);
         let p = 1.0 - q;
         let g = p * p * (1.0 + 2.0 * q);
-        let density = pow_ln(ln_r, t) * g;
+        let density = if t == 0.0 {
+            g
+        } else {
+            pow_ln(math::log1p(-x), t) * g
+        };
         let integer = libm::trunc(t) == t;
         let mass = if x * (t + 1.0) <= 2.5 && (x <= 0.75 || integer) {
             band_series(t, x, q)
@@ -290,7 +296,7 @@ fn band_series(t: f64, x: f64, q: f64) -> f64 {
 /// `G(q)` by the antiderivative (see the module documentation), with the
 /// powers of `r = 1 − a q` from one `log1p` and `1 − r^(t+4)` by `expm1`.
 fn band_closed(t: f64, a: f64, q: f64) -> f64 {
-    let ln_r = libm::log1p(-a * q);
+    let ln_r = math::log1p(-a * q);
     let r = 1.0 - a * q;
     let p = 1.0 - q;
     let g = p * p * (1.0 + 2.0 * q);
