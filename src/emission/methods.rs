@@ -98,16 +98,16 @@ macro_rules! spot_methods {
             /// ```
             pub fn sample_emission(&self, u: [$F; 2]) -> $Emission {
                 let e = self.emission();
-                let (v, _) = e.sample_versine(unit(u[0].to_f64()));
+                let drawn = e.sample(unit(u[0].to_f64()));
                 let model = self.exact_model();
-                let direction = direction_at(model.axis, v, unit(u[1].to_f64()));
+                let direction = direction_at(model.axis, drawn.v, unit(u[1].to_f64()));
                 record!(
                     $Emission,
                     $F,
                     $V,
                     model.location,
                     direction,
-                    e.profile(v),
+                    drawn.profile,
                     e.power()
                 )
             }

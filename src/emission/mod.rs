@@ -185,7 +185,7 @@ mod iterations {
                 for t in [0.0, 0.5, 1.0, 7.3, 100.0, 1000.0] {
                     let falloff = (radius * ratio).min(120.0);
                     let e = SpotEmission::new(radius, falloff, t);
-                    let (mean, max, count) = sweep(|u| e.sample_versine(u).1, 4000);
+                    let (mean, max, count) = sweep(|u| e.sample(u).steps, 4000);
                     worst = worst.max(max);
                     total += mean * f64::from(count);
                     samples += count;

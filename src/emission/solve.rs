@@ -135,6 +135,44 @@ pub(crate) fn invert(
     (e, MAX_STEPS)
 }
 
+/// Newton's method on `f(e) = 0` on `[0, end]` for an increasing `f`
+/// given with its derivative, from `start`, with bisection whenever a
+/// step leaves the bracket; stops when the step is below two ulps of `e`
+/// or the bracket has collapsed. For masses without a vanishing density
+/// at the root's side, where the log-log step of [`invert`] is not needed.
+pub(crate) fn newton(f: impl Fn(f64) -> (f64, f64), end: f64, start: f64) -> (f64, u32) {
+    let (mut lo, mut hi) = (0.0, end);
+    let mut e = if start > 0.0 && start < end {
+        start
+    } else {
+        0.5 * end
+    };
+    for step in 1..=MAX_STEPS {
+        let (value, slope) = f(e);
+        if value > 0.0 {
+            hi = e;
+        } else if value < 0.0 {
+            lo = e;
+        } else {
+            return (e, step);
+        }
+        let raw = e - value / slope;
+        if libm::fabs(raw - e) <= 2.0 * f64::EPSILON * e {
+            return (raw.clamp(lo, hi), step);
+        }
+        let previous = e;
+        e = if raw > lo && raw < hi {
+            raw
+        } else {
+            0.5 * (lo + hi)
+        };
+        if e == previous || hi - lo <= 4.0 * f64::EPSILON * hi {
+            return (e, step);
+        }
+    }
+    (e, MAX_STEPS)
+}
+
 /// Bisection of `[lo, hi]`: geometric on the side of the nearer end when
 /// the bracket spans more than a factor of 4 there, so that a root many
 /// binades from the end is found in as many steps as binades.

@@ -48,6 +48,17 @@ enum Shape {
     Band,
 }
 
+/// One draw of the angle from the axis.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Drawn {
+    /// The versine `1 − cos θ`.
+    pub(crate) v: f64,
+    /// The profile at `v`.
+    pub(crate) profile: f64,
+    /// The root finder's iterations (0 in closed form).
+    pub(crate) steps: u32,
+}
+
 /// Everything the emission of one spotlight needs, computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct SpotEmission {
@@ -167,10 +178,10 @@ impl SpotEmission {
         self.profile(v) / self.power()
     }
 
-    /// The versine of the direction for the first sample dimension `u`
-    /// (in `[0, 1]`), monotone in `u`, and the root finder's iterations
-    /// (0 in closed form).
-    pub(crate) fn sample_versine(&self, u: f64) -> (f64, u32) {
+    /// The direction for the first sample dimension `u` (in `[0, 1]`):
+    /// its versine, monotone in `u`, the profile there, and the root
+    /// finder's iterations (0 in closed form).
+    pub(crate) fn sample(&self, u: f64) -> Drawn {
         let t = self.tightness;
         let mass = u * self.p_c;
         if self.shape == Shape::Cap || (mass <= self.p_in && self.p_in > 0.0) {
@@ -180,8 +191,15 @@ impl SpotEmission {
             } else {
                 mass / self.p_in
             };
-            let v = -math::expm1(math::log1p(-tau * self.e_r) / (t + 1.0));
-            return (clamp_lit(v, self.v_r), 0);
+            let (v, profile) = if t == 0.0 {
+                // E_R = vR, and the inverse is linear.
+                (tau * self.e_r, 1.0)
+            } else {
+                // ln (1 − v)^(t+1) = log1p(−τ E_R): v and (1 − v)^t from it.
+                let l = math::log1p(-tau * self.e_r);
+                (-math::expm1(l / (t + 1.0)), math::exp(l * (t / (t + 1.0))))
+            };
+            return self.drawn(v, self.v_r, profile, 0);
         }
         // The band, in units of G: wanted mass inside q and outside it.
         let scale = self.w * self.c_r_t;
@@ -189,14 +207,36 @@ impl SpotEmission {
             below: ((mass - self.p_in) / scale).max(0.0),
             above: ((1.0 - u) * self.p_c / scale).max(0.0),
         };
-        let (q, steps) = solve::invert(
-            |q| self.band_state(q),
-            self.q_max,
-            target,
-            self.band_start(target),
-        );
+        let (q, steps) = if t == 0.0 {
+            smoothstep_quantile(target, self.q_max)
+        } else {
+            solve::invert(
+                |q| self.band_state(q),
+                self.q_max,
+                target,
+                self.band_start(target),
+            )
+        };
         let v = self.v_r + self.w * q;
-        (clamp_lit(v, self.v_f), steps)
+        self.drawn(v, self.v_f, self.profile(v), steps)
+    }
+
+    /// A draw at `v`, kept inside the lit region `[0, edge]` and below 1
+    /// (the 90° cut): rounding may land the inverse a hair past the edge,
+    /// where the profile is 0, and the profile is then taken again.
+    fn drawn(&self, v: f64, edge: f64, profile: f64, steps: u32) -> Drawn {
+        let below_one = 1.0 - f64::EPSILON / 2.0;
+        let kept = v.clamp(0.0, edge.min(below_one));
+        let profile = if kept == v {
+            profile
+        } else {
+            self.profile(kept)
+        };
+        Drawn {
+            v: kept,
+            profile,
+            steps,
+        }
     }
 
     /// The root finder's view of the band at `q`.
@@ -278,20 +318,49 @@ fn band_series(t: f64, x: f64, q: f64) -> f64 {
     let p = 1.0 - q;
     let mut sum = Sum::default();
     let mut coefficient = 1.0;
-    let mut k = 0.0;
-    while k < 400.0 {
-        let h = 6.0 / ((k + 1.0) * (k + 3.0) * (k + 4.0))
-            + p * (6.0 * q + p * (k + 6.0 + 2.0 * (k + 3.0) * q)) / ((k + 3.0) * (k + 4.0));
+    for k in 0..SERIES_TERMS {
+        let kf = k as f64;
+        let h = SERIES.moment[k]
+            + p * (6.0 * q + p * (kf + 6.0 + 2.0 * (kf + 3.0) * q)) * SERIES.tail[k];
         let term = coefficient * h;
         sum.add(term);
-        coefficient *= -x * (t - k) / (k + 1.0);
+        coefficient *= -x * (t - kf) * SERIES.next[k];
         if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
             break;
         }
-        k += 1.0;
     }
     q * sum.value()
 }
+
+/// The most terms [`band_series`] sums: where it is used the terms fall
+/// at least like `0.75^k` (or, for an integer `t`, end), and fall below
+/// `2^-56` of the sum long before this.
+const SERIES_TERMS: usize = 400;
+
+/// The series' per-term constants, so that a term costs no division:
+/// `6/((k+1)(k+3)(k+4))`, `1/((k+3)(k+4))` and `1/(k+1)`.
+struct SeriesTables {
+    moment: [f64; SERIES_TERMS],
+    tail: [f64; SERIES_TERMS],
+    next: [f64; SERIES_TERMS],
+}
+
+static SERIES: SeriesTables = {
+    let mut tables = SeriesTables {
+        moment: [0.0; SERIES_TERMS],
+        tail: [0.0; SERIES_TERMS],
+        next: [0.0; SERIES_TERMS],
+    };
+    let mut k = 0;
+    while k < SERIES_TERMS {
+        let kf = k as f64;
+        tables.moment[k] = 6.0 / ((kf + 1.0) * (kf + 3.0) * (kf + 4.0));
+        tables.tail[k] = 1.0 / ((kf + 3.0) * (kf + 4.0));
+        tables.next[k] = 1.0 / (kf + 1.0);
+        k += 1;
+    }
+    tables
+};
 
 /// `G(q)` by the antiderivative (see the module documentation), with the
 /// powers of `r = 1 − a q` from one `log1p` and `1 − r^(t+4)` by `expm1`.
@@ -310,12 +379,42 @@ fn band_closed(t: f64, a: f64, q: f64) -> f64 {
         + 12.0 * one_minus_pow_ln(ln_r, t + 4.0) / y4
 }
 
-/// `v` kept inside the lit region `[0, edge]`, and below 1 (the 90° cut):
-/// rounding may land the inverse a hair past the edge, where the profile
-/// is 0.
-fn clamp_lit(v: f64, edge: f64) -> f64 {
-    let below_one = 1.0 - f64::EPSILON / 2.0;
-    v.clamp(0.0, edge.min(below_one))
+/// The band's quantile at tightness 0, where its mass is the quartic
+/// `G(q) = q − q³ + q⁴/2` (density `g`): Newton's method on `G` from the
+/// inner edge, or, when the target is nearer the outer edge, on the
+/// complement `(1 − q)³(1 + q)/2 = p³(2 − p)/2` in `p = 1 − q`, where `g`
+/// vanishes like `3p²` and Newton on `G` would slow to linear
+/// convergence. No transcendental function at all.
+fn smoothstep_quantile(target: Target, q_max: f64) -> (f64, u32) {
+    if target.below <= 0.0 {
+        return (0.0, 0);
+    }
+    if target.above <= 0.0 {
+        return (q_max, 0);
+    }
+    if target.below <= target.above || q_max < 1.0 {
+        let want = target.below;
+        let start = (2.0 * want).min(0.5 * q_max);
+        solve::newton(
+            |q| {
+                (
+                    q - q * q * q + 0.5 * q * q * q * q - want,
+                    1.0 - 3.0 * q * q + 2.0 * q * q * q,
+                )
+            },
+            q_max,
+            start,
+        )
+    } else {
+        let want = target.above;
+        let start = math::cbrt(want);
+        let (p, steps) = solve::newton(
+            |p| (0.5 * p * p * p * (2.0 - p) - want, p * p * (3.0 - 2.0 * p)),
+            1.0,
+            start,
+        );
+        (1.0 - p, steps)
+    }
 }
 
 #[cfg(test)]
