@@ -55,7 +55,9 @@ pub(crate) struct Drawn {
     pub(crate) v: f64,
     /// The profile at `v`.
     pub(crate) profile: f64,
-    /// The root finder's iterations (0 in closed form).
+    /// The root finder's iterations (0 in closed form), for the tests
+    /// that measure them.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) steps: u32,
 }
 
