@@ -1622,3 +1622,76 @@ fn culling_tightness_report() {
         all_violations[0]
     );
 }
+
+/// `sample_light` picks each light with probability power × Rec. 709
+/// luminance over the total, for stratified `u`: each light's share of
+/// the `u` grid is its probability to within the grid's resolution (the
+/// alias table splits `[0, 1]` into one interval per light's slot), the
+/// returned probability is `light_pdf`, and a black light is never drawn.
+#[test]
+fn sample_light_is_proportional_to_power_times_luminance() {
+    use spotlight::{CylinderLight, PointLight, SpotLight};
+    let mut set = LightSet::new();
+    let lights: Vec<(Light, Vec3)> = vec![
+        (
+            SpotLight::new(Vec3::ZERO, Vec3::Z, 30.0, 45.0, 0.0)
+                .unwrap()
+                .into(),
+            Vec3::ONE,
+        ),
+        (
+            SpotLight::new(Vec3::X, Vec3::ZERO, 1.0, 2.0, 7.3)
+                .unwrap()
+                .into(),
+            Vec3::new(1.0, 0.0, 0.0),
+        ),
+        (
+            PointLight::new(Vec3::Y).unwrap().into(),
+            Vec3::new(0.0, 0.0, 2.0),
+        ),
+        (
+            CylinderLight::new(Vec3::ZERO, Vec3::X, 0.75, 1.0, 1.0)
+                .unwrap()
+                .into(),
+            Vec3::splat(0.3),
+        ),
+        (PointLight::new(Vec3::Z).unwrap().into(), Vec3::ZERO),
+        (
+            SpotLight::new(Vec3::ZERO, Vec3::Y, 60.0, 90.0, 100.0)
+                .unwrap()
+                .into(),
+            Vec3::new(0.0, 5.0, 0.0),
+        ),
+    ];
+    for (light, color) in &lights {
+        set.push(*light, *color).unwrap();
+    }
+    // The weights from the lights' powers and the Rec. 709 luminance.
+    let weight = |(light, c): &(Light, Vec3)| {
+        f64::from(light.power())
+            * (0.2126 * f64::from(c.x) + 0.7152 * f64::from(c.y) + 0.0722 * f64::from(c.z))
+    };
+    let total: f64 = lights.iter().map(weight).sum();
+    let n = 1 << 20;
+    let mut counts = vec![0usize; lights.len()];
+    for i in 0..n {
+        let u = (i as f64 + 0.5) / n as f64;
+        let (id, p) = set.sample_light(u as f32);
+        assert_eq!(p, set.light_pdf(id));
+        counts[id.index()] += 1;
+    }
+    let ids: Vec<LightId> = set.iter().map(|(id, _)| id).collect();
+    for (i, case) in lights.iter().enumerate() {
+        let want = weight(case) / total;
+        let got = counts[i] as f64 / n as f64;
+        // f32 u and f32 probabilities: a few parts in 10^6.
+        assert!(
+            (got - want).abs() <= 1e-5 + 4.0 * lights.len() as f64 / n as f64,
+            "light {i}: drawn {got}, want {want}"
+        );
+        assert!((f64::from(set.light_pdf(ids[i])) - want).abs() <= 1e-6 * want.max(1e-30) + 1e-12);
+    }
+    assert_eq!(counts[4], 0, "the black light was drawn");
+    let empty = LightSet::new();
+    assert_eq!(empty.sample_light(0.5).1, 0.0);
+}
