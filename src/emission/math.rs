@@ -1,6 +1,6 @@
 //! The elementary functions the emission code calls: the platform's
-//! (through `std`) when the crate is built with `std`, which are several
-//! times faster than the portable `libm` crate's, and `libm`'s without it.
+//! (through `std`) when the crate is built with `std` (glibc's are
+//! tuned per CPU), and the portable `libm` crate's without it.
 //! Both are faithfully rounded (within an ulp or so), which is all the
 //! emission formulas assume; results may differ in the last bit between
 //! the two builds.
