@@ -101,7 +101,9 @@ impl CylinderEmission {
     pub(crate) fn sample_radius(&self, u: f64) -> (f64, u32) {
         let mass = u * self.p_c;
         let rest = (1.0 - u) * self.p_c;
-        let (x, steps) = if mass <= self.p_in || !self.band {
+        let (x, steps) = if self.tightness == 0.0 {
+            self.sample_flat(mass, rest)
+        } else if mass <= self.p_in || !self.band {
             let target = Target {
                 below: mass.min(self.p_in),
                 above: if self.band { self.p_in - mass } else { rest },
@@ -126,6 +128,44 @@ impl CylinderEmission {
             (1.0 - (1.0 - self.r0) * eta, steps)
         };
         (x.clamp(0.0, 1.0 - f64::EPSILON / 2.0), steps)
+    }
+
+    /// Tightness 0 (POV-Ray's default) without a transcendental function:
+    /// the inner disc's mass is `x²/2`, so `x = √(2·mass)`, and the band's
+    /// `C(η)` is a polynomial, inverted by Newton's method.
+    fn sample_flat(&self, mass: f64, rest: f64) -> (f64, u32) {
+        if mass <= self.p_in || !self.band {
+            return (libm::sqrt(2.0 * mass.min(self.p_in)), 0);
+        }
+        let b = 1.0 - self.r0;
+        if rest <= 0.0 {
+            return (1.0, 0);
+        }
+        let c = |eta: f64| self.b_m * eta * eta * eta * self.b_form(eta) / 60.0;
+        let band_mass = mass - self.p_in;
+        if band_mass <= rest {
+            // Nearer the radius: Newton on the area variable s = x² − r₀²,
+            // in which the mass grows like s·S/2 (x vanishes at the
+            // centre, so the mass in x would not be linear).
+            let r2 = self.r0 * self.r0;
+            let f = |s: f64| {
+                let eta = (1.0 - libm::sqrt(s + r2)) / b;
+                (
+                    self.p_band - c(eta) - band_mass,
+                    0.5 * eta * eta * (3.0 - 2.0 * eta),
+                )
+            };
+            let noise = 8.0 * f64::EPSILON * self.p_band;
+            let (s, steps) = solve::newton(f, 1.0 - r2, 2.0 * band_mass, noise);
+            return (libm::sqrt(s + r2), steps);
+        }
+        // Nearer the rim, where C(η) grows like η³: Newton on C from a
+        // cube-root start.
+        let slope = |eta: f64| b * (1.0 - b * eta) * eta * eta * (3.0 - 2.0 * eta);
+        let start = math::cbrt(rest / self.p_band);
+        let noise = 4.0 * f64::EPSILON * rest;
+        let (eta, steps) = solve::newton(|eta| (c(eta) - rest, slope(eta)), 1.0, start, noise);
+        (1.0 - b * eta, steps)
     }
 
     /// The inner disc's mass on `[0, x]`.

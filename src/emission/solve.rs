@@ -137,10 +137,17 @@ pub(crate) fn invert(
 
 /// Newton's method on `f(e) = 0` on `[0, end]` for an increasing `f`
 /// given with its derivative, from `start`, with bisection whenever a
-/// step leaves the bracket; stops when the step is below two ulps of `e`
-/// or the bracket has collapsed. For masses without a vanishing density
-/// at the root's side, where the log-log step of [`invert`] is not needed.
-pub(crate) fn newton(f: impl Fn(f64) -> (f64, f64), end: f64, start: f64) -> (f64, u32) {
+/// step leaves the bracket; stops when `|f|` is below `noise` (the
+/// rounding of `f` itself), when the step is below two ulps of `e` or
+/// when the bracket has collapsed. For masses that are polynomials in a
+/// variable where the density does not vanish at the root's side, so that
+/// the log-log step of [`invert`] is not needed.
+pub(crate) fn newton(
+    f: impl Fn(f64) -> (f64, f64),
+    end: f64,
+    start: f64,
+    noise: f64,
+) -> (f64, u32) {
     let (mut lo, mut hi) = (0.0, end);
     let mut e = if start > 0.0 && start < end {
         start
@@ -149,6 +156,9 @@ pub(crate) fn newton(f: impl Fn(f64) -> (f64, f64), end: f64, start: f64) -> (f6
     };
     for step in 1..=MAX_STEPS {
         let (value, slope) = f(e);
+        if libm::fabs(value) <= noise {
+            return (e, step);
+        }
         if value > 0.0 {
             hi = e;
         } else if value < 0.0 {

@@ -406,6 +406,7 @@ fn smoothstep_quantile(target: Target, q_max: f64) -> (f64, u32) {
             },
             q_max,
             start,
+            4.0 * f64::EPSILON * want,
         )
     } else {
         let want = target.above;
@@ -414,6 +415,7 @@ fn smoothstep_quantile(target: Target, q_max: f64) -> (f64, u32) {
             |p| (0.5 * p * p * p * (2.0 - p) - want, p * p * (3.0 - 2.0 * p)),
             1.0,
             start,
+            4.0 * f64::EPSILON * want,
         );
         (1.0 - p, steps)
     }
