@@ -22,7 +22,7 @@
 
 use super::math;
 use super::solve::{self, Mass, Target};
-use super::special::{log1pmx, pow_ln};
+use super::special::{log1pmx, pow_ln, Sum};
 
 /// Everything the emission of one cylinder light needs, computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,6 +35,9 @@ pub(crate) struct CylinderEmission {
     band: bool,
     /// `b^(t+1)`, `b = 1 − r₀`.
     b_m: f64,
+    /// The mass beyond `r₀` in the inner disc's own terms,
+    /// [`tail`](Self::tail)`(r₀)`.
+    tail_r0: f64,
     /// Masses of the inner disc, the band, and both, per unit `φ` and
     /// `falloff²`.
     p_in: f64,
@@ -54,6 +57,7 @@ impl CylinderEmission {
             r0: 1.0,
             band,
             b_m: 0.0,
+            tail_r0: 0.0,
             p_in: 1.0 / (m * (m + 1.0)),
             p_band: 0.0,
             p_c: 0.0,
@@ -63,6 +67,7 @@ impl CylinderEmission {
             light.r0 = r0;
             light.b_m = pow_ln(math::log1p(-r0), m);
             light.p_in = light.inner_below(r0);
+            light.tail_r0 = light.tail(r0);
             light.p_band = light.b_m * light.b_form(1.0) / ((t + 3.0) * (t + 4.0) * (t + 5.0));
         }
         light.p_c = light.p_in + light.p_band;
@@ -99,14 +104,23 @@ impl CylinderEmission {
     /// `x = ρ / falloff` for the first sample dimension `u` (in
     /// `[0, 1]`), monotone in `u`, and the root finder's iterations.
     pub(crate) fn sample_radius(&self, u: f64) -> (f64, u32) {
+        if u >= 1.0 {
+            // The rim, even where the band's mass underflows.
+            return (1.0 - f64::EPSILON / 2.0, 0);
+        }
         let mass = u * self.p_c;
         let rest = (1.0 - u) * self.p_c;
         let (x, steps) = if self.tightness == 0.0 {
             self.sample_flat(mass, rest)
         } else if mass <= self.p_in || !self.band {
+            // Beyond x within the inner disc: the rest less the band.
             let target = Target {
                 below: mass.min(self.p_in),
-                above: if self.band { self.p_in - mass } else { rest },
+                above: if self.band {
+                    (rest - self.p_band).max(0.0)
+                } else {
+                    rest
+                },
             };
             solve::invert(
                 |x| self.inner_state(x),
@@ -130,9 +144,10 @@ impl CylinderEmission {
         (x.clamp(0.0, 1.0 - f64::EPSILON / 2.0), steps)
     }
 
-    /// Tightness 0 (POV-Ray's default) without a transcendental function:
-    /// the inner disc's mass is `x²/2`, so `x = √(2·mass)`, and the band's
-    /// `C(η)` is a polynomial, inverted by Newton's method.
+    /// Tightness 0 (POV-Ray's default), mostly without a transcendental
+    /// function: the inner disc's mass is `x²/2`, so `x = √(2·mass)`, and
+    /// on the rim's side of the band `C(η)` is a polynomial, inverted by
+    /// Newton's method.
     fn sample_flat(&self, mass: f64, rest: f64) -> (f64, u32) {
         if mass <= self.p_in || !self.band {
             return (libm::sqrt(2.0 * mass.min(self.p_in)), 0);
@@ -144,20 +159,19 @@ impl CylinderEmission {
         let c = |eta: f64| self.b_m * eta * eta * eta * self.b_form(eta) / 60.0;
         let band_mass = mass - self.p_in;
         if band_mass <= rest {
-            // Nearer the radius: Newton on the area variable s = x² − r₀²,
-            // in which the mass grows like s·S/2 (x vanishes at the
-            // centre, so the mass in x would not be linear).
-            let r2 = self.r0 * self.r0;
-            let f = |s: f64| {
-                let eta = (1.0 - libm::sqrt(s + r2)) / b;
-                (
-                    self.p_band - c(eta) - band_mass,
-                    0.5 * eta * eta * (3.0 - 2.0 * eta),
-                )
+            // Nearer the radius, whose density is only r₀ (0 at the
+            // centre): the general root finder, on the band's own masses.
+            let target = Target {
+                below: rest,
+                above: band_mass,
             };
-            let noise = 8.0 * f64::EPSILON * self.p_band;
-            let (s, steps) = solve::newton(f, 1.0 - r2, 2.0 * band_mass, noise);
-            return (libm::sqrt(s + r2), steps);
+            let (eta, steps) = solve::invert(
+                |eta| self.band_state(eta),
+                1.0,
+                target,
+                self.band_start(target),
+            );
+            return (1.0 - b * eta, steps);
         }
         // Nearer the rim, where C(η) grows like η³: Newton on C from a
         // cube-root start.
@@ -166,6 +180,52 @@ impl CylinderEmission {
         let noise = 4.0 * f64::EPSILON * rest;
         let (eta, steps) = solve::newton(|eta| (c(eta) - rest, slope(eta)), 1.0, start, noise);
         (1.0 - b * eta, steps)
+    }
+
+    /// The inner disc's formula for the mass beyond `x` (out to the rim):
+    /// `(1 − x)^m (1 + m x) / (m(m + 1))`, each factor from a logarithm,
+    /// small where it is small.
+    fn tail(&self, x: f64) -> f64 {
+        let m = self.tightness + 1.0;
+        math::exp(m * math::log1p(-x) + math::log1p(m * x)) / (m * (m + 1.0))
+    }
+
+    /// The band's mass between the radius and `η` (from the rim), without
+    /// the cancellation of `P_band − C(η)` next to the radius (where the
+    /// density is only `r₀`): with `ζ = 1 − η`,
+    /// `b^m ∫₀^ζ (r₀ + b z)(1 + 2z)(1 − z)^(t+2) dz`, the binomial series
+    /// of `(1 − z)^(t+2)` term by term while `ζ(t + 3) <= 2.5` (every
+    /// bracket positive), and `P_band − C(η)` beyond, where `C(η)` is at
+    /// most a tenth of `P_band`.
+    fn band_from_radius(&self, eta: f64) -> f64 {
+        let t = self.tightness;
+        let zeta = 1.0 - eta;
+        if zeta * (t + 3.0) > 2.5 {
+            return (self.p_band - self.band_from_rim(eta)).max(0.0);
+        }
+        let b = 1.0 - self.r0;
+        let (c0, c1, c2) = (self.r0, b + 2.0 * self.r0, 2.0 * b);
+        let mut sum = Sum::default();
+        let mut coefficient = 1.0;
+        let mut k = 0.0;
+        while k < 400.0 {
+            let term =
+                coefficient * (c0 / (k + 1.0) + zeta * (c1 / (k + 2.0) + zeta * c2 / (k + 3.0)));
+            sum.add(term);
+            coefficient *= -zeta * (t + 2.0 - k) / (k + 1.0);
+            if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
+                break;
+            }
+            k += 1.0;
+        }
+        self.b_m * zeta * sum.value()
+    }
+
+    /// The band's mass between the rim and `η`, `C(η)`.
+    fn band_from_rim(&self, eta: f64) -> f64 {
+        let t = self.tightness;
+        self.b_m * pow_ln(math::log(eta), t + 3.0) * self.b_form(eta)
+            / ((t + 3.0) * (t + 4.0) * (t + 5.0))
     }
 
     /// The inner disc's mass on `[0, x]`.
@@ -177,23 +237,18 @@ impl CylinderEmission {
 
     fn inner_state(&self, x: f64) -> Mass {
         let t = self.tightness;
-        let m = t + 1.0;
         let below = self.inner_below(x);
+        let tail = self.tail(x);
         let above = if self.band {
-            (self.p_in - below).max(0.0)
+            (tail - self.tail_r0).max(0.0)
         } else {
-            let y = 1.0 - x;
-            pow_ln(math::log(y), m) * (1.0 + m * x) / (m * (m + 1.0))
+            tail
         };
         Mass {
             below,
             above,
             density: x * pow_ln(math::log1p(-x), t),
-            above_rounding: if self.band {
-                2.0 * f64::EPSILON * self.p_in
-            } else {
-                0.0
-            },
+            above_rounding: 4.0 * f64::EPSILON * tail,
         }
     }
 
@@ -224,16 +279,16 @@ impl CylinderEmission {
     fn band_state(&self, eta: f64) -> Mass {
         let t = self.tightness;
         let b = 1.0 - self.r0;
-        let below = self.b_m * pow_ln(math::log(eta), t + 3.0) * self.b_form(eta)
-            / ((t + 3.0) * (t + 4.0) * (t + 5.0));
+        let below = self.band_from_rim(eta);
         // dC/dη = b · x (bη)^t η²(3 − 2η), x = 1 − bη.
         let x = 1.0 - b * eta;
         let density = b * x * pow_ln(math::log(b * eta), t) * eta * eta * (3.0 - 2.0 * eta);
+        let above = self.band_from_radius(eta);
         Mass {
             below,
-            above: (self.p_band - below).max(0.0),
+            above,
             density,
-            above_rounding: 8.0 * f64::EPSILON * self.p_band,
+            above_rounding: 4.0 * f64::EPSILON * above,
         }
     }
 
@@ -254,6 +309,40 @@ mod tests {
             let e = CylinderEmission::new(0.0, 2.0, t);
             let want = core::f64::consts::TAU * 4.0 / ((t + 1.0) * (t + 2.0));
             assert!((e.power() - want).abs() <= 4.0 * f64::EPSILON * want);
+        }
+    }
+
+    /// The band's mass from the radius, by its series, against Simpson's
+    /// rule on the density, and added to the mass from the rim.
+    #[test]
+    fn band_mass_from_the_radius_matches_quadrature_and_the_rim_side() {
+        for (r0, t) in [(1e-5, 0.5), (0.3, 7.3), (0.75, 0.0), (0.5, 100.0)] {
+            let e = CylinderEmission::new(r0, 1.0, t);
+            let b = 1.0 - r0;
+            let density = |x: f64| {
+                let p = (1.0 - x) / b;
+                x * libm::pow(1.0 - x, t) * p * p * (3.0 - 2.0 * p)
+            };
+            for eta in [0.999, 0.99, 0.9, 0.5] {
+                let x = 1.0 - b * eta;
+                let n = 20_000;
+                let h = (x - r0) / n as f64;
+                let mut simpson = density(r0) + density(x);
+                for i in 1..n {
+                    simpson += density(r0 + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+                }
+                simpson *= h / 3.0;
+                let series = e.band_from_radius(eta);
+                assert!(
+                    (series - simpson).abs() <= 1e-12 * simpson,
+                    "{r0} {t} {eta}: {series} vs {simpson}"
+                );
+                let whole = series + e.band_from_rim(eta);
+                assert!(
+                    (whole - e.p_band).abs() <= 1e-14 * e.p_band,
+                    "{r0} {t} {eta}"
+                );
+            }
         }
     }
 

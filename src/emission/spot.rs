@@ -185,6 +185,14 @@ impl SpotEmission {
     /// finder's iterations (0 in closed form).
     pub(crate) fn sample(&self, u: f64) -> Drawn {
         let t = self.tightness;
+        if u >= 1.0 {
+            // The outer edge, even where the band's mass underflows.
+            let edge = match self.shape {
+                Shape::Cap => self.v_r,
+                Shape::Band => self.v_f,
+            };
+            return self.drawn(edge, edge, self.profile(edge), 0);
+        }
         let mass = u * self.p_c;
         if self.shape == Shape::Cap || (mass <= self.p_in && self.p_in > 0.0) {
             // The inner cone: (1 − (1 − v)^(t+1)) / (t+1) = τ·E_R/(t+1).
