@@ -84,6 +84,9 @@ pub(crate) struct SpotEmission {
     /// `1 − (1 − a q_max)^(t+1)`: the tilt's own mass on the band, for
     /// the root finder's start.
     tilt_mass: f64,
+    /// `H(q_max)`, the antiderivative's `q`-dependent part at the outer
+    /// edge (see [`band_above`](Self::band_above)).
+    h_max: f64,
     /// Masses of the inner cone, the band and both, per unit `φ`.
     p_in: f64,
     p_band: f64,
@@ -112,6 +115,7 @@ impl SpotEmission {
                 c_r_t: 0.0,
                 j: 0.0,
                 tilt_mass: 0.0,
+            h_max: 0.0,
                 p_in: e_r / (t + 1.0),
                 p_band: 0.0,
                 p_c: e_r / (t + 1.0),
@@ -142,11 +146,13 @@ impl SpotEmission {
             c_r_t,
             j: 0.0,
             tilt_mass: one_minus_pow_ln(math::log1p(-(a * q_max).min(1.0)), t + 1.0),
+            h_max: 0.0,
             p_in: e_r / (t + 1.0),
             p_band: 0.0,
             p_c: 0.0,
         };
         light.j = light.band_mass(q_max).0;
+        light.h_max = if q_max < 1.0 { 0.0 } else { -minus_h(t, a, 1.0) };
         light.p_band = w * c_r_t * light.j;
         light.p_c = light.p_in + light.p_band;
         light
@@ -252,14 +258,51 @@ impl SpotEmission {
     /// The root finder's view of the band at `q`.
     fn band_state(&self, q: f64) -> Mass {
         let (below, density) = self.band_mass(q);
+        let above = self.band_above(q, below);
         Mass {
             below,
-            above: (self.j - below).max(0.0),
+            above,
             density,
-            // G carries a few ulps of its own (the series and the
-            // antiderivative amplify rounding by at most about 5).
-            above_rounding: 16.0 * f64::EPSILON * self.j,
+            above_rounding: 8.0 * f64::EPSILON * above,
         }
+    }
+
+    /// The band's mass beyond `q`, `J − G(q)`, without the cancellation of
+    /// that difference where it is small: by the subtraction while it is
+    /// at least an eighth of `J`; else next to the outer edge (for an
+    /// unclipped band, `1 − q = P` small) by the binomial series of
+    /// `(1 + βp)^t`, `β = a/(1 − a)`,
+    /// `(1 − a)^t P³ Σ_k C(t, k)(βP)^k (3/(k + 3) − 2P/(k + 4))`, every
+    /// bracket positive, while `βP(t + 1) <= 2.5`; and otherwise (the
+    /// tilt's tail) by the antiderivative's `q`-dependent part,
+    /// `H(q_max) − H(q)`, whose terms at `q` dominate there.
+    fn band_above(&self, q: f64, below: f64) -> f64 {
+        let difference = self.j - below;
+        if difference >= 0.125 * self.j {
+            return difference;
+        }
+        let (t, a) = (self.tightness, self.a);
+        let integer = libm::trunc(t) == t;
+        if self.q_max >= 1.0 && a < 1.0 {
+            let edge = 1.0 - q;
+            let y = a / (1.0 - a) * edge;
+            if y * (t + 1.0) <= 2.5 && (y <= 0.75 || integer) {
+                let mut sum = Sum::default();
+                let mut coefficient = 1.0;
+                let mut k = 0.0;
+                while k < 400.0 {
+                    let term = coefficient * (3.0 / (k + 3.0) - 2.0 * edge / (k + 4.0));
+                    sum.add(term);
+                    coefficient *= y * (t - k) / (k + 1.0);
+                    if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
+                        break;
+                    }
+                    k += 1.0;
+                }
+                return pow_ln(math::log1p(-a), t) * edge * edge * edge * sum.value();
+            }
+        }
+        (self.h_max + minus_h(t, a, q)).max(0.0)
     }
 
     /// A start for the band's root finder: the smaller of two upper
@@ -372,6 +415,22 @@ static SERIES: SeriesTables = {
     tables
 };
 
+/// `−H(q)`, minus the `q`-dependent part of the antiderivative
+/// `G = 1/y₁ − 6/Y₃ + 12/Y₄ + H(q)`:
+/// `r^(t+1) g/y₁ − 6q(1 − q) r^(t+2)/Y₂ − 6(1 − 2q) r^(t+3)/Y₃ + 12 r^(t+4)/Y₄`.
+fn minus_h(t: f64, a: f64, q: f64) -> f64 {
+    let ln_r = math::log1p(-a * q);
+    let r = 1.0 - a * q;
+    let p = 1.0 - q;
+    let g = p * p * (1.0 + 2.0 * q);
+    let y1 = a * (t + 1.0);
+    let y2 = y1 * a * (t + 2.0);
+    let y3 = y2 * a * (t + 3.0);
+    let y4 = y3 * a * (t + 4.0);
+    let r1 = pow_ln(ln_r, t + 1.0);
+    r1 * g / y1 - 6.0 * q * p * (r1 * r) / y2 - 6.0 * (1.0 - 2.0 * q) * (r1 * r * r) / y3 + 12.0 * (r1 * r * r * r) / y4
+}
+
 /// `G(q)` by the antiderivative (see the module documentation), with the
 /// powers of `r = 1 − a q` from one `log1p` and `1 − r^(t+4)` by `expm1`.
 fn band_closed(t: f64, a: f64, q: f64) -> f64 {
@@ -445,6 +504,34 @@ mod tests {
                 (e.power() - want).abs() <= 4.0 * f64::EPSILON * want,
                 "{r} {f}"
             );
+        }
+    }
+
+    /// The mass beyond `q` against Simpson's rule on the density, in the
+    /// tilt's tail and next to the outer edge, where `J − G` would have
+    /// lost most of its digits.
+    #[test]
+    fn the_mass_beyond_keeps_its_precision_in_the_tails() {
+        for (r, f, t, q) in [
+            (10.0, 60.0, 100.0, 0.3),
+            (30.0, 45.0, 7.3, 0.97),
+            (1.0, 89.0, 0.5, 0.98),
+            (0.0, 90.0, 2.0, 0.9),
+            (20.0, 40.0, 10.0, 0.999),
+            (30.0, 120.0, 1.0, 0.99 * 0.866_025_403_784_438_6 / (0.866_025_403_784_438_6 + 0.5)),
+        ] {
+            let e = SpotEmission::new(r, f, t);
+            let n = 20_000;
+            let h = (e.q_max - q) / n as f64;
+            let density = |x: f64| e.band_mass(x).1;
+            let mut simpson = density(q) + density(e.q_max);
+            for i in 1..n {
+                simpson += density(q + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+            }
+            simpson *= h / 3.0;
+            let above = e.band_above(q, e.band_mass(q).0);
+            assert!(simpson < 0.125 * e.j, "{r} {f} {t} {q}: not a tail case");
+            assert!((above - simpson).abs() <= 1e-12 * simpson, "{r} {f} {t} {q}: {above:e} vs {simpson:e}");
         }
     }
 
