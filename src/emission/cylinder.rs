@@ -113,14 +113,19 @@ impl CylinderEmission {
         let (x, steps) = if self.tightness == 0.0 {
             self.sample_flat(mass, rest)
         } else if mass <= self.p_in || !self.band {
-            // Beyond x within the inner disc: the rest less the band.
+            // Beyond x within the inner disc: the inner disc less the mass,
+            // or the rest less the band, whichever subtracts the smaller
+            // quantity (its rounding is what the difference inherits).
+            let above = if !self.band {
+                rest
+            } else if self.p_in <= self.p_band {
+                self.p_in - mass
+            } else {
+                rest - self.p_band
+            };
             let target = Target {
                 below: mass.min(self.p_in),
-                above: if self.band {
-                    (rest - self.p_band).max(0.0)
-                } else {
-                    rest
-                },
+                above: above.max(0.0),
             };
             solve::invert(
                 |x| self.inner_state(x),
@@ -238,17 +243,22 @@ impl CylinderEmission {
     fn inner_state(&self, x: f64) -> Mass {
         let t = self.tightness;
         let below = self.inner_below(x);
+        // Beyond x within the inner disc: with no band, the tail to the
+        // rim; with one, a difference from the inner disc's total or of
+        // tails, whichever subtracts the smaller quantity.
         let tail = self.tail(x);
-        let above = if self.band {
-            (tail - self.tail_r0).max(0.0)
+        let (above, base) = if !self.band {
+            (tail, 0.0)
+        } else if self.p_in <= self.tail_r0 {
+            (self.p_in - below, self.p_in)
         } else {
-            tail
+            (tail - self.tail_r0, tail)
         };
         Mass {
             below,
-            above,
+            above: above.max(0.0),
             density: x * pow_ln(math::log1p(-x), t),
-            above_rounding: 4.0 * f64::EPSILON * tail,
+            above_rounding: 4.0 * f64::EPSILON * base,
         }
     }
 
