@@ -134,17 +134,7 @@ impl CylinderEmission {
                 self.inner_start(target),
             )
         } else {
-            let target = Target {
-                below: rest,
-                above: (mass - self.p_in).max(0.0),
-            };
-            let (eta, steps) = solve::invert(
-                |eta| self.band_state(eta),
-                1.0,
-                target,
-                self.band_start(target),
-            );
-            (1.0 - (1.0 - self.r0) * eta, steps)
+            self.sample_band((mass - self.p_in).max(0.0), rest)
         };
         (x.clamp(0.0, 1.0 - f64::EPSILON / 2.0), steps)
     }
@@ -164,19 +154,7 @@ impl CylinderEmission {
         let c = |eta: f64| self.b_m * eta * eta * eta * self.b_form(eta) / 60.0;
         let band_mass = mass - self.p_in;
         if band_mass <= rest {
-            // Nearer the radius, whose density is only r₀ (0 at the
-            // centre): the general root finder, on the band's own masses.
-            let target = Target {
-                below: rest,
-                above: band_mass,
-            };
-            let (eta, steps) = solve::invert(
-                |eta| self.band_state(eta),
-                1.0,
-                target,
-                self.band_start(target),
-            );
-            return (1.0 - b * eta, steps);
+            return self.sample_band(band_mass, rest);
         }
         // Nearer the rim, where C(η) grows like η³: Newton on C from a
         // cube-root start.
@@ -187,6 +165,57 @@ impl CylinderEmission {
         (1.0 - b * eta, steps)
     }
 
+    /// A point in the band, with `band_mass` wanted between the radius and
+    /// it and `rest` between it and the rim. The root finder works in the
+    /// distance from the end the target is nearer to, `ζ = (x − r₀)/b`
+    /// from the radius or `η = (1 − x)/b` from the rim, so that `x` keeps
+    /// its resolution next to either edge (the band's mass next to the
+    /// radius grows only like `r₀ ζ`, and `1 − bη` would round it to
+    /// multiples of `2^-53`).
+    fn sample_band(&self, band_mass: f64, rest: f64) -> (f64, u32) {
+        let b = 1.0 - self.r0;
+        if band_mass <= rest {
+            let target = Target {
+                below: band_mass,
+                above: rest,
+            };
+            // The mass grows like r₀(1 − r₀)^t b ζ, or b²ζ²/2 for r₀ → 0.
+            let linear = band_mass / (b * self.r0 * pow_ln(math::log1p(-self.r0), self.tightness));
+            let start = linear.min(libm::sqrt(2.0 * band_mass) / b).min(0.5);
+            let (zeta, steps) =
+                solve::invert(|zeta| self.band_state_from_radius(zeta), 1.0, target, start);
+            (self.r0 + b * zeta, steps)
+        } else {
+            let target = Target {
+                below: rest,
+                above: band_mass,
+            };
+            let (eta, steps) = solve::invert(
+                |eta| self.band_state(eta),
+                1.0,
+                target,
+                self.band_start(target),
+            );
+            (1.0 - b * eta, steps)
+        }
+    }
+
+    /// The band at `ζ` from the radius: mass between the radius and `ζ` is
+    /// "below".
+    fn band_state_from_radius(&self, zeta: f64) -> Mass {
+        let t = self.tightness;
+        let b = 1.0 - self.r0;
+        let eta = 1.0 - zeta;
+        let x = self.r0 + b * zeta;
+        let above = self.band_from_rim(eta);
+        Mass {
+            below: self.band_from_radius(zeta),
+            above,
+            density: b * x * pow_ln(math::log1p(-x), t) * eta * eta * (3.0 - 2.0 * eta),
+            above_rounding: 4.0 * f64::EPSILON * above,
+        }
+    }
+
     /// The inner disc's formula for the mass beyond `x` (out to the rim):
     /// `(1 − x)^m (1 + m x) / (m(m + 1))`, each factor from a logarithm,
     /// small where it is small.
@@ -195,18 +224,18 @@ impl CylinderEmission {
         math::exp(m * math::log1p(-x) + math::log1p(m * x)) / (m * (m + 1.0))
     }
 
-    /// The band's mass between the radius and `η` (from the rim), without
+    /// The band's mass between the radius and `ζ = 1 − η` (`η` from the
+    /// rim), without
     /// the cancellation of `P_band − C(η)` next to the radius (where the
     /// density is only `r₀`): with `ζ = 1 − η`,
     /// `b^m ∫₀^ζ (r₀ + b z)(1 + 2z)(1 − z)^(t+2) dz`, the binomial series
     /// of `(1 − z)^(t+2)` term by term while `ζ(t + 3) <= 2.5` (every
     /// bracket positive), and `P_band − C(η)` beyond, where `C(η)` is at
     /// most a tenth of `P_band`.
-    fn band_from_radius(&self, eta: f64) -> f64 {
+    fn band_from_radius(&self, zeta: f64) -> f64 {
         let t = self.tightness;
-        let zeta = 1.0 - eta;
         if zeta * (t + 3.0) > 2.5 {
-            return (self.p_band - self.band_from_rim(eta)).max(0.0);
+            return (self.p_band - self.band_from_rim(1.0 - zeta)).max(0.0);
         }
         let b = 1.0 - self.r0;
         let (c0, c1, c2) = (self.r0, b + 2.0 * self.r0, 2.0 * b);
@@ -293,7 +322,7 @@ impl CylinderEmission {
         // dC/dη = b · x (bη)^t η²(3 − 2η), x = 1 − bη.
         let x = 1.0 - b * eta;
         let density = b * x * pow_ln(math::log(b * eta), t) * eta * eta * (3.0 - 2.0 * eta);
-        let above = self.band_from_radius(eta);
+        let above = self.band_from_radius(1.0 - eta);
         Mass {
             below,
             above,
@@ -342,7 +371,7 @@ mod tests {
                     simpson += density(r0 + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
                 }
                 simpson *= h / 3.0;
-                let series = e.band_from_radius(eta);
+                let series = e.band_from_radius(1.0 - eta);
                 assert!(
                     (series - simpson).abs() <= 1e-12 * simpson,
                     "{r0} {t} {eta}: {series} vs {simpson}"

@@ -106,8 +106,11 @@ pub(crate) fn unit(u: f64) -> f64 {
 /// every square finite and normal; `None` for a zero or non-finite `d`.
 /// Only ratios of these are used.
 pub(crate) fn scaled_squares(d: [f64; 3], n: [f64; 3]) -> Option<(f64, f64, f64)> {
+    if !d.iter().all(|c| c.is_finite()) {
+        return None;
+    }
     let big = d.iter().fold(0.0_f64, |m, c| m.max(libm::fabs(*c)));
-    if !(big > 0.0 && big.is_finite()) {
+    if big == 0.0 {
         return None;
     }
     let scale = libm::ldexp(1.0, -libm::ilogb(big));

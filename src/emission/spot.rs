@@ -115,7 +115,7 @@ impl SpotEmission {
                 c_r_t: 0.0,
                 j: 0.0,
                 tilt_mass: 0.0,
-            h_max: 0.0,
+                h_max: 0.0,
                 p_in: e_r / (t + 1.0),
                 p_band: 0.0,
                 p_c: e_r / (t + 1.0),
@@ -152,7 +152,11 @@ impl SpotEmission {
             p_c: 0.0,
         };
         light.j = light.band_mass(q_max).0;
-        light.h_max = if q_max < 1.0 { 0.0 } else { -minus_h(t, a, 1.0) };
+        light.h_max = if q_max < 1.0 {
+            0.0
+        } else {
+            -minus_h(t, a, 1.0)
+        };
         light.p_band = w * c_r_t * light.j;
         light.p_c = light.p_in + light.p_band;
         light
@@ -341,7 +345,9 @@ impl SpotEmission {
     /// `G(q)` and `G'(q) = (1 − a q)^t g(q)`.
     pub(crate) fn band_mass(&self, q: f64) -> (f64, f64) {
         let (t, a) = (self.tightness, self.a);
-        let x = a * q;
+        // a·q_max = 1 where the band is cut at 90°; rounding must not take
+        // it past 1 (log1p(−x) would be NaN).
+        let x = (a * q).min(1.0);
         let p = 1.0 - q;
         let g = p * p * (1.0 + 2.0 * q);
         let density = if t == 0.0 {
@@ -419,8 +425,9 @@ static SERIES: SeriesTables = {
 /// `G = 1/y₁ − 6/Y₃ + 12/Y₄ + H(q)`:
 /// `r^(t+1) g/y₁ − 6q(1 − q) r^(t+2)/Y₂ − 6(1 − 2q) r^(t+3)/Y₃ + 12 r^(t+4)/Y₄`.
 fn minus_h(t: f64, a: f64, q: f64) -> f64 {
-    let ln_r = math::log1p(-a * q);
-    let r = 1.0 - a * q;
+    let x = (a * q).min(1.0);
+    let ln_r = math::log1p(-x);
+    let r = 1.0 - x;
     let p = 1.0 - q;
     let g = p * p * (1.0 + 2.0 * q);
     let y1 = a * (t + 1.0);
@@ -428,14 +435,16 @@ fn minus_h(t: f64, a: f64, q: f64) -> f64 {
     let y3 = y2 * a * (t + 3.0);
     let y4 = y3 * a * (t + 4.0);
     let r1 = pow_ln(ln_r, t + 1.0);
-    r1 * g / y1 - 6.0 * q * p * (r1 * r) / y2 - 6.0 * (1.0 - 2.0 * q) * (r1 * r * r) / y3 + 12.0 * (r1 * r * r * r) / y4
+    r1 * g / y1 - 6.0 * q * p * (r1 * r) / y2 - 6.0 * (1.0 - 2.0 * q) * (r1 * r * r) / y3
+        + 12.0 * (r1 * r * r * r) / y4
 }
 
 /// `G(q)` by the antiderivative (see the module documentation), with the
 /// powers of `r = 1 − a q` from one `log1p` and `1 − r^(t+4)` by `expm1`.
 fn band_closed(t: f64, a: f64, q: f64) -> f64 {
-    let ln_r = math::log1p(-a * q);
-    let r = 1.0 - a * q;
+    let x = (a * q).min(1.0);
+    let ln_r = math::log1p(-x);
+    let r = 1.0 - x;
     let p = 1.0 - q;
     let g = p * p * (1.0 + 2.0 * q);
     let y1 = a * (t + 1.0);
@@ -518,7 +527,12 @@ mod tests {
             (1.0, 89.0, 0.5, 0.98),
             (0.0, 90.0, 2.0, 0.9),
             (20.0, 40.0, 10.0, 0.999),
-            (30.0, 120.0, 1.0, 0.99 * 0.866_025_403_784_438_6 / (0.866_025_403_784_438_6 + 0.5)),
+            (
+                30.0,
+                120.0,
+                1.0,
+                0.99 * 0.866_025_403_784_438_6 / (0.866_025_403_784_438_6 + 0.5),
+            ),
         ] {
             let e = SpotEmission::new(r, f, t);
             let n = 20_000;
@@ -531,7 +545,10 @@ mod tests {
             simpson *= h / 3.0;
             let above = e.band_above(q, e.band_mass(q).0);
             assert!(simpson < 0.125 * e.j, "{r} {f} {t} {q}: not a tail case");
-            assert!((above - simpson).abs() <= 1e-12 * simpson, "{r} {f} {t} {q}: {above:e} vs {simpson:e}");
+            assert!(
+                (above - simpson).abs() <= 1e-12 * simpson,
+                "{r} {f} {t} {q}: {above:e} vs {simpson:e}"
+            );
         }
     }
 
