@@ -98,7 +98,12 @@ impl CylinderEmission {
 
     /// The density per unit area at `x = ρ / falloff`.
     pub(crate) fn pdf(&self, x: f64) -> f64 {
-        self.profile(x) / self.power()
+        let power = self.power();
+        if power > 0.0 {
+            self.profile(x) / power
+        } else {
+            0.0
+        }
     }
 
     /// `x = ρ / falloff` for the first sample dimension `u` (in

@@ -35,7 +35,9 @@ macro_rules! shared_methods {
 macro_rules! record {
     ($Emission:ident, $F:ident, $V:ident, $origin:expr, $direction:expr, $profile:expr, $power:expr) => {{
         let (profile, power): (f64, f64) = ($profile, $power);
-        let pdf = profile / power;
+        // A light that lights only its axis (radius and falloff 0) emits
+        // nothing: rays of density and weight 0, not a point mass.
+        let pdf = if power > 0.0 { profile / power } else { 0.0 };
         let weight = if pdf > 0.0 { profile / pdf } else { power };
         $Emission {
             origin: glam::$V::from_array($origin.map(<$F as Real>::from_f64)),

@@ -187,7 +187,12 @@ impl SpotEmission {
 
     /// The density over solid angle at versine `v`.
     pub(crate) fn pdf(&self, v: f64) -> f64 {
-        self.profile(v) / self.power()
+        let power = self.power();
+        if power > 0.0 {
+            self.profile(v) / power
+        } else {
+            0.0
+        }
     }
 
     /// The direction for the first sample dimension `u` (in `[0, 1]`):
