@@ -426,40 +426,61 @@ static SERIES: SeriesTables = {
     tables
 };
 
+/// What both forms of the antiderivative need at `q`: `r = 1 − a q`
+/// (not below 0: `a·q_max = 1` where the band is cut at 90°, and rounding
+/// must not pass it), `ln r`, `r^(t+1)`, `1 − q`, `g(q)` and
+/// `y₁`, `Y₂`, `Y₃`, `Y₄`.
+struct Antiderivative {
+    r: f64,
+    ln_r: f64,
+    r1: f64,
+    p: f64,
+    g: f64,
+    y: [f64; 4],
+}
+
+impl Antiderivative {
+    fn at(t: f64, a: f64, q: f64) -> Self {
+        let x = (a * q).min(1.0);
+        let ln_r = math::log1p(-x);
+        let p = 1.0 - q;
+        let y1 = a * (t + 1.0);
+        let y2 = y1 * a * (t + 2.0);
+        let y3 = y2 * a * (t + 3.0);
+        Antiderivative {
+            r: 1.0 - x,
+            ln_r,
+            r1: pow_ln(ln_r, t + 1.0),
+            p,
+            g: p * p * (1.0 + 2.0 * q),
+            y: [y1, y2, y3, y3 * a * (t + 4.0)],
+        }
+    }
+}
+
 /// `−H(q)`, minus the `q`-dependent part of the antiderivative
 /// `G = 1/y₁ − 6/Y₃ + 12/Y₄ + H(q)`:
 /// `r^(t+1) g/y₁ − 6q(1 − q) r^(t+2)/Y₂ − 6(1 − 2q) r^(t+3)/Y₃ + 12 r^(t+4)/Y₄`.
 fn minus_h(t: f64, a: f64, q: f64) -> f64 {
-    let x = (a * q).min(1.0);
-    let ln_r = math::log1p(-x);
-    let r = 1.0 - x;
-    let p = 1.0 - q;
-    let g = p * p * (1.0 + 2.0 * q);
-    let y1 = a * (t + 1.0);
-    let y2 = y1 * a * (t + 2.0);
-    let y3 = y2 * a * (t + 3.0);
-    let y4 = y3 * a * (t + 4.0);
-    let r1 = pow_ln(ln_r, t + 1.0);
-    r1 * g / y1 - 6.0 * q * p * (r1 * r) / y2 - 6.0 * (1.0 - 2.0 * q) * (r1 * r * r) / y3
-        + 12.0 * (r1 * r * r * r) / y4
+    let Antiderivative { r, r1, p, g, y, .. } = Antiderivative::at(t, a, q);
+    r1 * g / y[0] - 6.0 * q * p * (r1 * r) / y[1] - 6.0 * (1.0 - 2.0 * q) * (r1 * r * r) / y[2]
+        + 12.0 * (r1 * r * r * r) / y[3]
 }
 
 /// `G(q)` by the antiderivative (see the module documentation), with the
 /// powers of `r = 1 − a q` from one `log1p` and `1 − r^(t+4)` by `expm1`.
 fn band_closed(t: f64, a: f64, q: f64) -> f64 {
-    let x = (a * q).min(1.0);
-    let ln_r = math::log1p(-x);
-    let r = 1.0 - x;
-    let p = 1.0 - q;
-    let g = p * p * (1.0 + 2.0 * q);
-    let y1 = a * (t + 1.0);
-    let y2 = y1 * a * (t + 2.0);
-    let y3 = y2 * a * (t + 3.0);
-    let y4 = y3 * a * (t + 4.0);
-    let r1 = pow_ln(ln_r, t + 1.0);
-    (1.0 - r1 * g) / y1 + 6.0 * q * p * (r1 * r) / y2
-        - 6.0 * (1.0 - (1.0 - 2.0 * q) * (r1 * r * r)) / y3
-        + 12.0 * one_minus_pow_ln(ln_r, t + 4.0) / y4
+    let Antiderivative {
+        r,
+        ln_r,
+        r1,
+        p,
+        g,
+        y,
+    } = Antiderivative::at(t, a, q);
+    (1.0 - r1 * g) / y[0] + 6.0 * q * p * (r1 * r) / y[1]
+        - 6.0 * (1.0 - (1.0 - 2.0 * q) * (r1 * r * r)) / y[2]
+        + 12.0 * one_minus_pow_ln(ln_r, t + 4.0) / y[3]
 }
 
 /// The band's quantile at tightness 0, where its mass is the quartic
