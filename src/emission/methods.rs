@@ -1,13 +1,10 @@
 //! The emission methods of every light type, generated once for both
 //! float widths.
 
-use super::{direction_at, disc_point, scaled_squares, unit, DEmission, Emission};
+use super::{direction_at, disc_point, offset_squares, unit, DEmission, Emission, FOUR_PI};
 use crate::error::{same_lengths, Error};
 use crate::real::Real;
 use crate::{CylinderLight, DCylinderLight, DPointLight, DSpotLight, PointLight, SpotLight};
-
-/// `4π`: a point light's power, in steradians.
-const FOUR_PI: f64 = 2.0 * core::f64::consts::TAU;
 
 /// The batch method every light type shares.
 macro_rules! shared_methods {
@@ -122,8 +119,8 @@ macro_rules! spot_methods {
             pub fn emission_pdf(&self, direction: glam::$V) -> $F {
                 let model = self.exact_model();
                 let d = direction.to_array().map(<$F as Real>::to_f64);
-                let pdf = match scaled_squares(d, model.axis) {
-                    Some((len2, k, cross2)) if k > 0.0 => {
+                let pdf = match offset_squares([0.0; 3], d, model.axis) {
+                    Some(((len2, k, cross2), _)) if k > 0.0 => {
                         // v = 1 − k/|d| = |d × n|² / (|d|(|d| + k)).
                         let len = libm::sqrt(len2);
                         self.emission().pdf(cross2 / (len * (len + k)))
@@ -204,18 +201,17 @@ macro_rules! cylinder_methods {
             pub fn emission_pdf_at(&self, origin: glam::$V) -> $F {
                 let model = self.exact_model();
                 let o = origin.to_array().map(<$F as Real>::to_f64);
-                let d: [f64; 3] = core::array::from_fn(|i| o[i] - model.location[i]);
                 let e = self.emission();
-                let pdf = if d == [0.0; 3] {
-                    e.pdf(0.0)
+                let pdf = if !o.iter().all(|c| c.is_finite()) {
+                    0.0
                 } else {
-                    match scaled_squares(d, model.axis) {
-                        // ρ = |d| · |d × n| / |d|, from the scaled squares.
-                        Some((len2, _, cross2)) => {
-                            let len = d.iter().fold(0.0_f64, |m, c| libm::hypot(m, *c));
-                            e.pdf(len * libm::sqrt(cross2 / len2) / e.falloff())
+                    match offset_squares(model.location, o, model.axis) {
+                        // ρ = |d × n| of the unscaled offset.
+                        Some(((_, _, cross2), shift)) => {
+                            e.pdf(libm::scalbn(libm::sqrt(cross2), shift) / e.falloff())
                         }
-                        None => 0.0,
+                        // The location itself.
+                        None => e.pdf(0.0),
                     }
                 };
                 <$F as Real>::from_f64(pdf)
@@ -258,7 +254,7 @@ macro_rules! point_methods {
             /// `1/(4π)` for any nonzero finite `direction`, else 0.
             pub fn emission_pdf(&self, direction: glam::$V) -> $F {
                 let d = direction.to_array().map(<$F as Real>::to_f64);
-                let pdf = if scaled_squares(d, [0.0, 0.0, 1.0]).is_some() {
+                let pdf = if offset_squares([0.0; 3], d, [0.0, 0.0, 1.0]).is_some() {
                     1.0 / FOUR_PI
                 } else {
                     0.0

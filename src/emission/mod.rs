@@ -20,6 +20,8 @@ mod spot;
 pub(crate) use cylinder::CylinderEmission;
 pub(crate) use spot::SpotEmission;
 
+use crate::batch::kernel::scaled_offset;
+
 /// Generates the emission record of one float width.
 macro_rules! emission_record {
     ($(#[$meta:meta])* $Emission:ident, $F:ident, $V:ident) => {
@@ -102,19 +104,21 @@ pub(crate) fn unit(u: f64) -> f64 {
     }
 }
 
-/// `(|d|², d·n, |d × n|²)` of `d` scaled by a power of two that keeps
-/// every square finite and normal; `None` for a zero or non-finite `d`.
-/// Only ratios of these are used.
-pub(crate) fn scaled_squares(d: [f64; 3], n: [f64; 3]) -> Option<(f64, f64, f64)> {
-    if !d.iter().all(|c| c.is_finite()) {
-        return None;
-    }
-    let big = d.iter().fold(0.0_f64, |m, c| m.max(libm::fabs(*c)));
-    if big == 0.0 {
-        return None;
-    }
-    let scale = libm::ldexp(1.0, -libm::ilogb(big));
-    let d = d.map(|c| c * scale);
+/// `4π`: a point light's power, in steradians.
+pub(crate) const FOUR_PI: f64 = 2.0 * core::f64::consts::TAU;
+
+/// `(|d|², d·n, |d × n|²)` of the offset `to − from`, scaled by a power of
+/// two (the robust paths' [`scaled_offset`], which also survives offsets
+/// that overflow or are subnormal), and that power's exponent `shift`:
+/// `|d × n|` of the true offset is `√(|d × n|²) · 2^shift`. `None` for a
+/// non-finite `to` and for `to == from`. Ratios of the squares are
+/// scale-free.
+pub(crate) fn offset_squares(
+    from: [f64; 3],
+    to: [f64; 3],
+    n: [f64; 3],
+) -> Option<((f64, f64, f64), i32)> {
+    let (d, shift) = scaled_offset(from, to)?;
     let k = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
     let cross = [
         d[1] * n[2] - d[2] * n[1],
@@ -122,16 +126,34 @@ pub(crate) fn scaled_squares(d: [f64; 3], n: [f64; 3]) -> Option<(f64, f64, f64)
         d[0] * n[1] - d[1] * n[0],
     ];
     let len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    Some((
-        len2,
-        k,
-        cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2],
-    ))
+    let cross2 = cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2];
+    Some(((len2, k, cross2), shift))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `emission_pdf` normalises its argument: a direction scaled into the
+    /// subnormals or near `f64::MAX` has the density of the unscaled one.
+    #[test]
+    fn the_density_of_a_direction_does_not_depend_on_its_length() {
+        use glam::DVec3;
+        let light = crate::DSpotLight::new(DVec3::ZERO, DVec3::new(0.0, 0.3, 1.0), 10.0, 20.0, 2.0)
+            .unwrap();
+        // Powers of two and components of few bits: every scaled vector is
+        // exactly the same direction, in the subnormals too.
+        let d = DVec3::new(0.125, 0.25, 1.0);
+        let want = light.emission_pdf(d);
+        assert!(want > 0.0);
+        for scale in [-1060, -1000, 1000, 1020].map(|e| libm::ldexp(1.0, e)) {
+            let got = light.emission_pdf(d * scale);
+            assert!(
+                (got - want).abs() <= 1e-15 * want,
+                "{scale}: {got} vs {want}"
+            );
+        }
+    }
 
     #[test]
     fn the_frame_is_orthonormal() {

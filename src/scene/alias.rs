@@ -62,7 +62,7 @@ impl Alias {
         if n == 0 {
             return None;
         }
-        let u = if u >= 0.0 { u.min(1.0) } else { 0.0 };
+        let u = crate::emission::unit(u);
         let scaled = u * n as f64;
         let slot = (scaled as usize).min(n - 1);
         let fraction = scaled - slot as f64;

@@ -165,7 +165,7 @@ macro_rules! light_enum {
                 match self {
                     $Light::Spot(l) => l.emission().power(),
                     $Light::Cylinder(l) => l.emission().power(),
-                    $Light::Point(_) => 4.0 * core::f64::consts::PI,
+                    $Light::Point(_) => crate::emission::FOUR_PI,
                 }
             }
 
