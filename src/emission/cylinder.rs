@@ -22,7 +22,7 @@
 
 use super::math;
 use super::solve::{self, Mass, Target};
-use super::special::{log1pmx, pow_ln, Sum};
+use super::special::{binomial_series, log1pmx, pow_ln};
 
 /// Everything the emission of one cylinder light needs, computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -153,10 +153,6 @@ impl CylinderEmission {
             return (libm::sqrt(2.0 * mass.min(self.p_in)), 0);
         }
         let b = 1.0 - self.r0;
-        if rest <= 0.0 {
-            return (1.0, 0);
-        }
-        let c = |eta: f64| self.b_m * eta * eta * eta * self.b_form(eta) / 60.0;
         let band_mass = mass - self.p_in;
         if band_mass <= rest {
             return self.sample_band(band_mass, rest);
@@ -166,7 +162,12 @@ impl CylinderEmission {
         let slope = |eta: f64| b * (1.0 - b * eta) * eta * eta * (3.0 - 2.0 * eta);
         let start = math::cbrt(rest / self.p_band);
         let noise = 4.0 * f64::EPSILON * rest;
-        let (eta, steps) = solve::newton(|eta| (c(eta) - rest, slope(eta)), 1.0, start, noise);
+        let (eta, steps) = solve::newton(
+            |eta| (self.band_from_rim(eta) - rest, slope(eta)),
+            1.0,
+            start,
+            noise,
+        );
         (1.0 - b * eta, steps)
     }
 
@@ -244,27 +245,23 @@ impl CylinderEmission {
         }
         let b = 1.0 - self.r0;
         let (c0, c1, c2) = (self.r0, b + 2.0 * self.r0, 2.0 * b);
-        let mut sum = Sum::default();
-        let mut coefficient = 1.0;
-        let mut k = 0.0;
-        while k < 400.0 {
-            let term =
-                coefficient * (c0 / (k + 1.0) + zeta * (c1 / (k + 2.0) + zeta * c2 / (k + 3.0)));
-            sum.add(term);
-            coefficient *= -zeta * (t + 2.0 - k) / (k + 1.0);
-            if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
-                break;
-            }
-            k += 1.0;
-        }
-        self.b_m * zeta * sum.value()
+        let sum = binomial_series(-zeta, t + 2.0, |k| {
+            let k = k as f64;
+            c0 / (k + 1.0) + zeta * (c1 / (k + 2.0) + zeta * c2 / (k + 3.0))
+        });
+        self.b_m * zeta * sum
     }
 
-    /// The band's mass between the rim and `η`, `C(η)`.
+    /// The band's mass between the rim and `η`, `C(η)`; a polynomial at
+    /// tightness 0 (`η³`, no logarithm).
     fn band_from_rim(&self, eta: f64) -> f64 {
         let t = self.tightness;
-        self.b_m * pow_ln(math::log(eta), t + 3.0) * self.b_form(eta)
-            / ((t + 3.0) * (t + 4.0) * (t + 5.0))
+        let power = if t == 0.0 {
+            eta * eta * eta
+        } else {
+            pow_ln(math::log(eta), t + 3.0)
+        };
+        self.b_m * power * self.b_form(eta) / ((t + 3.0) * (t + 4.0) * (t + 5.0))
     }
 
     /// The inner disc's mass on `[0, x]`.

@@ -52,6 +52,45 @@ pub(crate) fn log1pmx(y: f64) -> f64 {
     -y * y / (2.0 + y) + 2.0 * tail
 }
 
+/// The most terms [`binomial_series`] sums: where this crate uses it the
+/// terms fall at least like `0.75^k` (or end, for an integer exponent),
+/// and fall below `2^-56` of the sum long before this.
+pub(crate) const SERIES_TERMS: usize = 400;
+
+/// `1/(k + 1)` for every term of [`binomial_series`], so that a term costs
+/// no division.
+static RECIPROCALS: [f64; SERIES_TERMS] = {
+    let mut table = [0.0; SERIES_TERMS];
+    let mut k = 0;
+    while k < SERIES_TERMS {
+        table[k] = 1.0 / (k as f64 + 1.0);
+        k += 1;
+    }
+    table
+};
+
+/// `Σ_k C(n, k) y^k · bracket(k)`: the binomial series of `(1 + y)^n`,
+/// term by term against the integrals `bracket(k)` of the other factor,
+/// with the coefficients by their recurrence
+/// `C(n, k+1) y^(k+1) = C(n, k) y^k · y (n − k)/(k + 1)`, summed with
+/// compensation until a term falls below `2^-56` of the sum or the
+/// coefficients vanish (an integer `n`), at most [`SERIES_TERMS`] terms.
+/// The masses of the spot's band and of the cylinder's band are such
+/// series; each caller decides where it converges fast enough.
+pub(crate) fn binomial_series(y: f64, n: f64, bracket: impl Fn(usize) -> f64) -> f64 {
+    let mut sum = Sum::default();
+    let mut coefficient = 1.0;
+    for (k, reciprocal) in RECIPROCALS.iter().enumerate() {
+        let term = coefficient * bracket(k);
+        sum.add(term);
+        coefficient *= y * (n - k as f64) * reciprocal;
+        if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
+            break;
+        }
+    }
+    sum.value()
+}
+
 /// A compensated (Neumaier) running sum: the rounding of every addition
 /// is kept and added back at the end, so a sum of terms of mixed signs is
 /// as good as its largest partial sums allow, not worse by the number of
@@ -98,6 +137,19 @@ mod tests {
         for y in [1e-9, -1e-9, 1e-5] {
             let series = -y * y / 2.0 + y * y * y / 3.0 - y * y * y * y / 4.0;
             assert!((log1pmx(y) - series).abs() <= 1e-15 * series.abs(), "{y}");
+        }
+    }
+
+    #[test]
+    fn binomial_series_sums_a_power() {
+        // (1 + y)^n with every bracket 1, for integer and real n.
+        for (y, n) in [(-0.3, 5.0), (0.2, 7.3), (-0.7, 0.5)] {
+            let want = libm::pow(1.0 + y, n);
+            let got = binomial_series(y, n, |_| 1.0);
+            assert!(
+                (got - want).abs() <= 8.0 * f64::EPSILON * want,
+                "{y} {n}: {got} vs {want}"
+            );
         }
     }
 

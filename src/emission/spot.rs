@@ -34,7 +34,7 @@
 
 use super::math;
 use super::solve::{self, Mass, Target};
-use super::special::{one_minus_pow_ln, pow_ln, Sum};
+use super::special::{binomial_series, one_minus_pow_ln, pow_ln, SERIES_TERMS};
 use crate::curves::angle::cos_and_versine_deg;
 
 /// Where the profile lives.
@@ -291,24 +291,15 @@ impl SpotEmission {
             return difference;
         }
         let (t, a) = (self.tightness, self.a);
-        let integer = libm::trunc(t) == t;
         if self.q_max >= 1.0 && a < 1.0 {
             let edge = 1.0 - q;
             let y = a / (1.0 - a) * edge;
-            if y * (t + 1.0) <= 2.5 && (y <= 0.75 || integer) {
-                let mut sum = Sum::default();
-                let mut coefficient = 1.0;
-                let mut k = 0.0;
-                while k < 400.0 {
-                    let term = coefficient * (3.0 / (k + 3.0) - 2.0 * edge / (k + 4.0));
-                    sum.add(term);
-                    coefficient *= y * (t - k) / (k + 1.0);
-                    if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
-                        break;
-                    }
-                    k += 1.0;
-                }
-                return pow_ln(math::log1p(-a), t) * edge * edge * edge * sum.value();
+            if series_is_short(y, t) {
+                let sum = binomial_series(y, t, |k| {
+                    let k = k as f64;
+                    3.0 / (k + 3.0) - 2.0 * edge / (k + 4.0)
+                });
+                return pow_ln(math::log1p(-a), t) * edge * edge * edge * sum;
             }
         }
         (self.h_max + minus_h(t, a, q)).max(0.0)
@@ -360,8 +351,7 @@ impl SpotEmission {
         } else {
             pow_ln(math::log1p(-x), t) * g
         };
-        let integer = libm::trunc(t) == t;
-        let mass = if x * (t + 1.0) <= 2.5 && (x <= 0.75 || integer) {
+        let mass = if series_is_short(x, t) {
             band_series(t, x, q)
         } else {
             band_closed(t, a, q)
@@ -380,47 +370,36 @@ impl SpotEmission {
 /// `t`).
 fn band_series(t: f64, x: f64, q: f64) -> f64 {
     let p = 1.0 - q;
-    let mut sum = Sum::default();
-    let mut coefficient = 1.0;
-    for k in 0..SERIES_TERMS {
+    q * binomial_series(-x, t, |k| {
         let kf = k as f64;
-        let h = SERIES.moment[k]
-            + p * (6.0 * q + p * (kf + 6.0 + 2.0 * (kf + 3.0) * q)) * SERIES.tail[k];
-        let term = coefficient * h;
-        sum.add(term);
-        coefficient *= -x * (t - kf) * SERIES.next[k];
-        if coefficient == 0.0 || libm::fabs(term) <= 1.4e-17 * libm::fabs(sum.value()) {
-            break;
-        }
-    }
-    q * sum.value()
+        SERIES.moment[k] + p * (6.0 * q + p * (kf + 6.0 + 2.0 * (kf + 3.0) * q)) * SERIES.tail[k]
+    })
 }
 
-/// The most terms [`band_series`] sums: where it is used the terms fall
-/// at least like `0.75^k` (or, for an integer `t`, end), and fall below
-/// `2^-56` of the sum long before this.
-const SERIES_TERMS: usize = 400;
+/// Where the binomial series of `(1 ± y)^t` converges fast enough and
+/// without cancellation to be used (`0 <= y`): `y(t + 1) <= 2.5`, and
+/// `y <= 0.75` unless `t` is an integer (the series then ends).
+fn series_is_short(y: f64, t: f64) -> bool {
+    y * (t + 1.0) <= 2.5 && (y <= 0.75 || libm::trunc(t) == t)
+}
 
 /// The series' per-term constants, so that a term costs no division:
-/// `6/((k+1)(k+3)(k+4))`, `1/((k+3)(k+4))` and `1/(k+1)`.
+/// `6/((k+1)(k+3)(k+4))` and `1/((k+3)(k+4))`.
 struct SeriesTables {
     moment: [f64; SERIES_TERMS],
     tail: [f64; SERIES_TERMS],
-    next: [f64; SERIES_TERMS],
 }
 
 static SERIES: SeriesTables = {
     let mut tables = SeriesTables {
         moment: [0.0; SERIES_TERMS],
         tail: [0.0; SERIES_TERMS],
-        next: [0.0; SERIES_TERMS],
     };
     let mut k = 0;
     while k < SERIES_TERMS {
         let kf = k as f64;
         tables.moment[k] = 6.0 / ((kf + 1.0) * (kf + 3.0) * (kf + 4.0));
         tables.tail[k] = 1.0 / ((kf + 3.0) * (kf + 4.0));
-        tables.next[k] = 1.0 / (kf + 1.0);
         k += 1;
     }
     tables
