@@ -135,6 +135,7 @@ mod parallel;
 mod real;
 #[cfg(feature = "std")]
 mod scene;
+pub mod shader;
 
 pub use accuracy::Accuracy;
 pub use batch::Kernel;

@@ -505,6 +505,11 @@ macro_rules! axis_light {
             pub(crate) fn exact_model(&self) -> &$Model<f64> {
                 &self.exact
             }
+            /// The light's model in its own float type, as the kernels have it.
+            #[allow(dead_code)] // used by the f32 types only
+            pub(crate) fn model(&self) -> &$Model<$F> {
+                &self.model
+            }
             /// Its emission, in `f64`.
             pub(crate) fn emission(&self) -> &crate::emission::$Emission {
                 &self.emission

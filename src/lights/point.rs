@@ -94,6 +94,12 @@ macro_rules! point_light {
                 &self.exact
             }
 
+            /// The light's model in its own float type, as the kernels have it.
+            #[allow(dead_code)] // used by the f32 type only
+            pub(crate) fn model(&self) -> &PointModel<$F> {
+                &self.model
+            }
+
             /// The unit vector from `point` towards the light's location,
             /// for shading: `(location − point) · (1 / |location − point|)`,
             /// each step rounded once in the light's float type (about
