@@ -67,8 +67,13 @@ use crate::lights::spot::SpotLight;
 use crate::models::fade::{FadeKind, FadeModel};
 use crate::models::profile::{Band, Power, Profile};
 
-/// The WGSL module: the three lights, their structs and functions.
-pub const WGSL: &str = include_str!("shaders/spotlight.wgsl");
+/// The WGSL module: the three lights, their structs and functions
+/// (`src/shaders/spotlight.wgsl`, then the polynomials that
+/// `scripts/fit_polynomials.py` generates into `src/shaders/polynomials.wgsl`).
+pub const WGSL: &str = concat!(
+    include_str!("../shaders/spotlight.wgsl"),
+    include_str!("../shaders/polynomials.wgsl")
+);
 
 /// The GPU takes the multiply chain for integer tightness only up to this:
 /// each multiply rounds in `f32` (the CPU's `f32` vectors chain in `f64`
