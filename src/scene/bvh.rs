@@ -192,6 +192,19 @@ struct Node {
     count: u32,
 }
 
+/// A node of [`Bvh::flatten`]: its bound, its lights (`(first, count)` in
+/// [`Bvh::order`], for a leaf) and the index of the node after its subtree.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FlatNode {
+    pub(crate) apexes: Aabb,
+    pub(crate) axis: [f64; 3],
+    /// `π` or more means every direction.
+    pub(crate) half_angle: f64,
+    pub(crate) range: f64,
+    pub(crate) lights: Option<(u32, u32)>,
+    pub(crate) skip: u32,
+}
+
 /// The hierarchy, built once for a set of reaches.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Bvh {
@@ -285,6 +298,42 @@ impl Bvh {
                 top += 2;
             }
         }
+    }
+
+    /// The hierarchy in preorder for a stackless walk (the GPU's): each
+    /// node with its bound, its leaf's lights as a range of
+    /// [`order`](Self::order), and the index of the first node after its
+    /// subtree.
+    pub(crate) fn flatten(&self) -> Vec<FlatNode> {
+        let mut flat = Vec::with_capacity(self.nodes.len());
+        if !self.nodes.is_empty() {
+            self.flatten_into(0, self.nodes.len() as u32, &mut flat);
+        }
+        flat
+    }
+
+    fn flatten_into(&self, at: u32, skip: u32, flat: &mut Vec<FlatNode>) {
+        let node = &self.nodes[at as usize];
+        let b = &node.bound;
+        flat.push(FlatNode {
+            apexes: b.apexes,
+            axis: b.axis,
+            half_angle: b.half_angle,
+            range: b.range,
+            lights: (node.count > 0).then_some((node.first, node.count)),
+            skip,
+        });
+        if node.count == 0 {
+            // The left child is the next node, and its subtree ends where
+            // the right child, node `first`, begins.
+            self.flatten_into(at + 1, node.first, flat);
+            self.flatten_into(node.first, skip, flat);
+        }
+    }
+
+    /// Light indices in leaf order: a leaf's lights are a range of it.
+    pub(crate) fn order(&self) -> &[u32] {
+        &self.order
     }
 
     /// Bytes the hierarchy holds.

@@ -20,6 +20,7 @@
 mod alias;
 mod bounds;
 mod bvh;
+mod gpu;
 mod light;
 mod reach;
 mod set;

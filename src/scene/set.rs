@@ -153,6 +153,11 @@ impl<L: SceneLight> Core<L> {
         self.colors.get(id.index()).copied()
     }
 
+    /// The lights, their colours and the hierarchy, for the GPU buffer.
+    pub(crate) fn parts(&self) -> (&[L], &[[L::F; 3]], &Bvh) {
+        (&self.lights, &self.colors, self.hierarchy())
+    }
+
     /// The hierarchy, built now if a push made it stale.
     fn hierarchy(&self) -> &Bvh {
         self.hierarchy.get_or_init(|| Bvh::build(&self.reaches))

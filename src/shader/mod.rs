@@ -61,6 +61,11 @@
 //! translated by `naga` (`scripts/shader-translations.sh`; a test fails
 //! when they are stale).
 
+#[cfg(feature = "std")]
+mod set;
+#[cfg(feature = "std")]
+pub use set::{GpuLightSet, GpuSetEntry};
+
 use crate::lights::cylinder::CylinderLight;
 use crate::lights::point::PointLight;
 use crate::lights::spot::SpotLight;
@@ -74,6 +79,20 @@ pub const WGSL: &str = concat!(
     include_str!("../shaders/spotlight.wgsl"),
     include_str!("../shaders/polynomials.wgsl")
 );
+
+/// The WGSL walk over a whole [`LightSet`](crate::LightSet)'s buffer
+/// ([`LightSet::gpu_params`](crate::LightSet::gpu_params)): after [`WGSL`],
+/// with the buffer declared by the renderer under the name `spotlight_set`,
+///
+/// ```text
+/// @group(0) @binding(0) var<storage, read> spotlight_set: array<SpotlightSetEntry>;
+/// ```
+///
+/// it gives `fn light_set_shade(point: vec3<f32>, normal: vec3<f32>) ->
+/// vec3<f32>`: `Σ color · A(point) · max(0, N·L)` over the lights whose
+/// culling bounds hold the point, as
+/// [`LightSet::shade_points`](crate::LightSet::shade_points) computes it.
+pub const LIGHT_SET_WGSL: &str = include_str!("../shaders/light_set.wgsl");
 
 /// The GPU takes the multiply chain for integer tightness only up to this:
 /// each multiply rounds in `f32` (the CPU's `f32` vectors chain in `f64`
@@ -259,8 +278,8 @@ impl GpuProfile {
             // A longer chain would round too often in f32: the general
             // power instead (direct where the profile is dark beyond 1/2).
             Power::Int(_) | Power::Real | Power::RealNear => {
-                let near = p.band != Band::None
-                    && f64::from(p.u_edge) <= crate::curves::pow::DIRECT_V_MAX;
+                let near =
+                    p.band != Band::None && f64::from(p.u_edge) <= crate::curves::pow::DIRECT_V_MAX;
                 (if near { 3 } else { 2 }, 0)
             }
         };
@@ -363,16 +382,27 @@ mod tests {
             };
         }
         match name {
-            "SpotlightProfile" => fields!(GpuProfile; u_edge, inv_width, tightness, int_u_max, band, power, int_power, fast),
-            "SpotlightFade" => fields!(GpuFade; kind, fast, d0_significand, exponent_offset, power, power_hi, power_lo, reserved),
+            "SpotlightProfile" => {
+                fields!(GpuProfile; u_edge, inv_width, tightness, int_u_max, band, power, int_power, fast)
+            }
+            "SpotlightFade" => {
+                fields!(GpuFade; kind, fast, d0_significand, exponent_offset, power, power_hi, power_lo, reserved)
+            }
             "SpotLight" => fields!(GpuSpotLight; location, lit_sin2, axis, reserved, profile, fade),
             "PointLight" => fields!(GpuPointLight; location, reserved, fade),
             "CylinderLight" => {
                 let (size, mut f) = fields!(GpuCylinderLight; location, falloff_significand, axis, falloff_exponent, inv_falloff);
                 // The Rust struct holds WGSL's reserved0..2 as one array.
                 let at = offset_of!(GpuCylinderLight, reserved);
-                f.extend([("reserved0", at), ("reserved1", at + 4), ("reserved2", at + 8)]);
-                f.extend([("profile", offset_of!(GpuCylinderLight, profile)), ("fade", offset_of!(GpuCylinderLight, fade))]);
+                f.extend([
+                    ("reserved0", at),
+                    ("reserved1", at + 4),
+                    ("reserved2", at + 8),
+                ]);
+                f.extend([
+                    ("profile", offset_of!(GpuCylinderLight, profile)),
+                    ("fade", offset_of!(GpuCylinderLight, fade)),
+                ]);
                 (size, f)
             }
             _ => panic!("no Rust struct for {name}"),
@@ -394,8 +424,14 @@ mod tests {
             else {
                 continue;
             };
-            if !["SpotlightProfile", "SpotlightFade", "SpotLight", "CylinderLight", "PointLight"]
-                .contains(&name.as_str())
+            if ![
+                "SpotlightProfile",
+                "SpotlightFade",
+                "SpotLight",
+                "CylinderLight",
+                "PointLight",
+            ]
+            .contains(&name.as_str())
             {
                 continue;
             }
@@ -433,6 +469,25 @@ mod tests {
         )
         .validate(&module)
         .expect("the module validates with its structs in uniform and storage buffers");
+    }
+
+    #[test]
+    #[cfg(feature = "std")]
+    fn the_light_set_walk_validates() {
+        let source = std::format!(
+            "{WGSL}\n{LIGHT_SET_WGSL}\n{}",
+            "@group(0) @binding(0) var<storage, read> spotlight_set: array<SpotlightSetEntry>;
+            @group(0) @binding(1) var<storage, read_write> out: array<vec4<f32>>;
+            @compute @workgroup_size(1)
+            fn main() { out[0] = vec4<f32>(light_set_shade(vec3<f32>(1.0), vec3<f32>(0.0, 1.0, 0.0)), 0.0); }"
+        );
+        let module = naga::front::wgsl::parse_str(&source).expect("the WGSL parses");
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .expect("the light set's walk validates");
     }
 
     #[test]
