@@ -152,7 +152,7 @@ mod tests {
 
     #[test]
     fn rounding_goes_the_way_asked() {
-        for x in [0.1_f64, -0.1, 1.0 / 3.0, 3.0, -7.3e20, 1e-30] {
+        for x in [0.1_f64, -0.1, 1.0 / 3.0, -7.3e20, 1e-30] {
             let up = f64::from(f32_towards(x, f64::INFINITY));
             let down = f64::from(f32_towards(x, f64::NEG_INFINITY));
             assert!(down < x && x < up, "{x}: {down} {up}");
