@@ -80,6 +80,9 @@ pub const WGSL: &str = concat!(
     include_str!("../shaders/polynomials.wgsl")
 );
 
+mod translations;
+pub use translations::{GLSL_450, GLSL_ES_300, HLSL, MSL};
+
 /// The WGSL walk over a whole [`LightSet`](crate::LightSet)'s buffer
 /// ([`LightSet::gpu_params`](crate::LightSet::gpu_params)): after [`WGSL`],
 /// with the buffer declared by the renderer under the name `spotlight_set`,
