@@ -27,20 +27,23 @@
 //!   6 units over the plane `z = 0`, its axis tilted 35° from the vertical,
 //!   so the lit area is an ellipse with a soft rim. Each pixel is the
 //!   attenuation times N·L (what POV-Ray draws on a white `diffuse 1`
-//!   plane) through a warm colour map, evaluated row by row with
-//!   [`SpotLight::intensity_batch`].
+//!   plane) through a warm colour map, evaluated with
+//!   `SpotLight::intensity_points` (the scene is `examples/common/floor.rs`,
+//!   which `gpu_floor.rs` renders on the GPU).
 //!
 //! The plots are SVG (`plotters`' SVG backend needs no fonts); the picture
 //! is PNG (`png` crate).
 
+#[path = "common/floor.rs"]
+mod floor;
+
 use std::error::Error;
-use std::fs::{self, File};
-use std::io::BufWriter;
+use std::fs;
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
-use spotlight::glam::{DVec3, Vec3};
-use spotlight::{DCylinderLight, DPointLight, DSpotLight, FadeRule, SpotLight};
+use spotlight::glam::DVec3;
+use spotlight::{DCylinderLight, DPointLight, DSpotLight, FadeRule};
 
 /// The output folder when none is given on the command line.
 const DEFAULT_OUT_DIR: &str = "figures";
@@ -348,78 +351,11 @@ fn fade_curves() -> Result<Curves<'static>, spotlight::Error> {
     })
 }
 
-/// The rendered picture's size in pixels.
-const IMAGE_SIZE: (usize, usize) = (512, 384);
-/// Scene units per pixel on the plane.
-const UNITS_PER_PIXEL: f32 = 1.0 / 30.0;
-/// The plane point at the picture's left edge, centre row.
-const IMAGE_ORIGIN: (f32, f32) = (-6.0, 0.0);
-
-/// The warm colour map: `(value, [r, g, b])` stops, linear in between.
-const WARM: [(f32, [f32; 3]); 5] = [
-    (0.0, [0.0, 0.0, 0.0]),
-    (0.25, [0.45, 0.05, 0.05]),
-    (0.5, [0.85, 0.3, 0.05]),
-    (0.75, [1.0, 0.7, 0.2]),
-    (1.0, [1.0, 0.97, 0.85]),
-];
-
-/// `value` (clamped to `[0, 1]`) through [`WARM`], as 8-bit RGB.
-fn warm(value: f32) -> [u8; 3] {
-    let v = value.clamp(0.0, 1.0);
-    let i = WARM
-        .iter()
-        .rposition(|&(x, _)| x <= v)
-        .unwrap_or(0)
-        .min(WARM.len() - 2);
-    let ((x0, c0), (x1, c1)) = (WARM[i], WARM[i + 1]);
-    let p = (v - x0) / (x1 - x0);
-    [0, 1, 2].map(|k| ((c0[k] + p * (c1[k] - c0[k])) * 255.0).round() as u8)
-}
-
-/// Renders the plane `z = 0` under a spotlight 6 units up whose axis leans
-/// 35° from the vertical, and writes it as an 8-bit RGB PNG at `path`.
+/// Renders the oblique spot on the floor (`examples/common/floor.rs`) and
+/// writes it as an 8-bit RGB PNG at `path`.
 fn render(path: &Path) -> Result<(), Box<dyn Error>> {
-    const HEIGHT: f32 = 6.0;
-    const TILT_DEG: f32 = 35.0;
-    let location = Vec3::new(-HEIGHT * TILT_DEG.to_radians().tan(), 0.0, HEIGHT);
-    let spot = SpotLight::builder(location, Vec3::ZERO)
-        .radius(20.0)
-        .falloff(30.0)
-        .tightness(0.0)
-        .build()?;
-
-    let (width, height) = IMAGE_SIZE;
-    // Pixel centres, one row at a time, as structure-of-arrays.
-    let xs: Vec<f32> = (0..width)
-        .map(|i| IMAGE_ORIGIN.0 + (i as f32 + 0.5) * UNITS_PER_PIXEL)
-        .collect();
-    let zs = vec![0.0; width];
-    let mut ys = vec![0.0; width];
-    let mut attenuation = vec![0.0; width];
-    let mut rgb = Vec::with_capacity(width * height * 3);
-    for row in 0..height {
-        let y = IMAGE_ORIGIN.1 + ((height / 2) as f32 - row as f32 - 0.5) * UNITS_PER_PIXEL;
-        ys.fill(y);
-        spot.intensity_batch(&xs, &ys, &zs, &mut attenuation)?;
-        for (&x, &a) in xs.iter().zip(&attenuation) {
-            // N = +z, so N·L is the height of the light over its distance.
-            let n_dot_l = location.z / (location - Vec3::new(x, y, 0.0)).length();
-            rgb.extend_from_slice(&warm(a * n_dot_l));
-        }
-    }
-
-    let mut encoder = png::Encoder::new(
-        BufWriter::new(File::create(path)?),
-        width as u32,
-        height as u32,
-    );
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header()?;
-    writer.write_image_data(&rgb)?;
-    writer.finish()?;
-    Ok(())
+    let floor = floor::Floor::new()?;
+    floor::write_png(path, &floor.cpu_values()?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
