@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Fit near-minimax polynomials for `exp2`, `log2` and `asin` and generate
-`src/curves/coefficients.rs`.
+`src/curves/coefficients.rs` (the CPU tables) and `src/shaders/polynomials.wgsl`
+(the GPU's exp2/log2 polynomials, part of `spotlight::shader::WGSL`).
 
 Method
 ------
@@ -52,14 +53,41 @@ a result in [0.7, 1.5) or [2.8, 3.0] already costs up to ~2^-24 relative), the
 smallest degree whose measured error is within 10% of the best measured error
 over all degrees tried is chosen, and this is reported.
 
+GPU tables (src/shaders/polynomials.wgsl)
+-----------------------------------------
+The WGSL module evaluates EXP2, LOG2_ATANH and LOG2_DIRECT (not ASIN) in f32
+as six functions, spotlight_poly_{exp2,log2_atanh,log2_direct}_{precise,fast}.
+Each is one expression in plain Horner order, c0 + x * (c1 + x * (...)) (no
+arrays, no loops), and its table is chosen for the GPU's arithmetic, not the
+CPU's: the same Remez fits, rounded to f32 the same way, are measured on the
+same f32 grids, evaluating plain Horner with f32 rounding after every
+operation and every subnormal intermediate flushed to zero (GPUs need not
+keep subnormals; on these intervals none occur, but it is modelled), twice:
+unfused (a rounding after each multiply and after each add: WGSL `fma` is not
+fused on every implementation, e.g. Mesa's lavapipe, so the file never uses
+it) and with every multiply-add contracted into a single rounding (a shader
+compiler may contract a * b + c; the fused multiply-add is emulated exactly,
+via round-to-odd in f64), keeping the worse of the two. The targets and the
+selection rule are those of the CPU's F32_PRECISE (2^-25) and F32_FAST
+(2^-15) variants, including the fallback at the f32 rounding floor; the
+smallest degree that meets the target in the GPU's order is chosen. Where
+that gives the CPU's f32 table, the generated file says so. Float literals
+are repr() of the f32 coefficient as a Python float: the shortest decimal
+whose value is exactly that f32 value when read in f64 (checked when
+generating), so no WGSL conversion has anything to round.
+
 Deterministic: no randomness, fixed precision, fixed grids. Running the script
-regenerates the identical file.
+regenerates both files identically.
+
+Requirements: Python 3 and mpmath (`pip install mpmath`); nothing else.
+Takes several minutes (pure Python).
 
 Usage: python3 scripts/fit_polynomials.py
 """
 
 import math
 import os
+import re
 import struct
 import sys
 
@@ -75,6 +103,7 @@ REMEZ_TOL = mpf("1e-12")
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT_PATH = os.path.normpath(os.path.join(HERE, "..", "src", "curves", "coefficients.rs"))
+WGSL_PATH = os.path.normpath(os.path.join(HERE, "..", "src", "shaders", "polynomials.wgsl"))
 
 _F32 = struct.Struct("<f")
 
@@ -377,6 +406,104 @@ def both_schemes_f32(c, x):
     return _both(c, x, f32)
 
 
+# The GPU (src/shaders/polynomials.wgsl): plain Horner c0 + x * (c1 + ...),
+# f32, no subnormals, either unfused or with every multiply-add contracted.
+
+F32_MIN_NORMAL = 2.0**-126
+_F64 = struct.Struct("<d")
+_I64 = struct.Struct("<q")
+
+
+def ftz(v):
+    """Flush an f32 subnormal to (signed) zero."""
+    return math.copysign(0.0, v) if abs(v) < F32_MIN_NORMAL else v
+
+
+def f32_ftz(v):
+    """One f32 operation's result: round to nearest, then flush a subnormal."""
+    return ftz(f32(v))
+
+
+def fma_f32(a, b, c):
+    """a * b + c for f32 a, b, c with a single rounding to f32 (exact).
+
+    a * b is exact in f64 (24 + 24 significant bits); the sum is rounded to
+    f64 by round-to-odd (TwoSum gives the exact remainder), which makes the
+    following rounding to f32 the correct rounding of the exact a * b + c
+    (53 >= 24 + 2 bits; Boldo and Melquiond)."""
+    p = a * b
+    s = p + c
+    bb = s - p
+    err = (p - (s - bb)) + (c - bb)
+    if err != 0.0 and not (_I64.unpack(_F64.pack(s))[0] & 1):
+        s = math.nextafter(s, math.inf if err > 0.0 else -math.inf)
+    return f32(s)
+
+
+def horner_gpu(c, x, fused):
+    """Plain Horner in f32 as the WGSL expression evaluates it, flushing
+    subnormals after every operation; `fused`: each multiply-add is one fma."""
+    acc = ftz(c[-1])
+    x = ftz(x)
+    for k in range(len(c) - 2, -1, -1):
+        if fused:
+            acc = ftz(fma_f32(acc, x, c[k]))
+        else:
+            acc = f32_ftz(f32_ftz(acc * x) + c[k])
+    return acc
+
+
+def _self_test_fma():
+    """fma_f32 against exact rational arithmetic on fixed pseudo-random f32s
+    (a deterministic LCG; half of them with c cancelling most of a * b), and
+    on a case that a double rounding (f64, then f32) gets wrong."""
+    from fractions import Fraction
+
+    state = 12345
+
+    def rnd_f32():
+        nonlocal state
+        state = (state * 6364136223846793005 + 1442695040888963407) % 2**64
+        bits = (state >> 33) & 0x7FFFFFFF
+        exp = 96 + (bits >> 23) % 60  # moderate exponents, no under/overflow
+        mant = bits & 0x7FFFFF
+        sign = -1.0 if (state >> 20) & 1 else 1.0
+        return sign * struct.unpack("<f", struct.pack("<I", (exp << 23) | mant))[0]
+
+    def exact_round_f32(q):
+        # round the rational q to nearest f32, ties to even
+        if q == 0:
+            return 0.0
+        sign = -1 if q < 0 else 1
+        q = abs(q)
+        e = math.floor(math.log2(q.numerator) - math.log2(q.denominator))
+        while Fraction(2) ** e > q:
+            e -= 1
+        while Fraction(2) ** (e + 1) <= q:
+            e += 1
+        scale = Fraction(2) ** (23 - e)
+        m = q * scale
+        fl = m.numerator // m.denominator
+        rem = m - fl
+        if rem > Fraction(1, 2) or (rem == Fraction(1, 2) and fl % 2 == 1):
+            fl += 1
+        return sign * float(Fraction(fl) / scale)
+
+    for i in range(20000):
+        a, b, c = rnd_f32(), rnd_f32(), rnd_f32()
+        if i % 2:
+            # c close to -a*b, and ties: c = -(a*b rounded) + tiny bits
+            c = f32(-(a * b)) if i % 4 == 1 else f32(-(a * b) * (1 + 2.0**-30))
+        want = exact_round_f32(Fraction(a) * Fraction(b) + Fraction(c))
+        got = fma_f32(a, b, c)
+        assert got == want, (a, b, c, got, want)
+    # f64 double rounding onto an f32 midpoint, which a plain f32(a * b + c)
+    # gets wrong: 1 + 2^-23 + 2^-24 - 2^-54 must round down to 1 + 2^-23.
+    a, b = f32(1 + 2.0**-15) * 2.0**-24, f32(1 - 2.0**-15)
+    assert f32(a * b + (1 + 2.0**-23)) == 1 + 2.0**-22
+    assert fma_f32(a, b, 1 + 2.0**-23) == 1 + 2.0**-23
+
+
 class Grid:
     """Dense measurement grid x_i = a + (b - a) * i / N (computed in f64,
     exactly as the Rust test computes it), optionally rounded to f32, with a
@@ -396,6 +523,18 @@ class Grid:
             self.points.append(x)
             self.ref_hi.append(hi)
             self.ref_lo.append(lo)
+
+    def max_rel_err_gpu(self, coeffs):
+        """(unfused, fused) max relative error of plain Horner in f32 with
+        subnormals flushed (f32 grids only)."""
+        worst = [0.0, 0.0]
+        for x, hi, lo in zip(self.points, self.ref_hi, self.ref_lo):
+            for i, fused in enumerate((False, True)):
+                p = horner_gpu(coeffs, x, fused)
+                e = abs(((p - hi) - lo) / hi)
+                if e > worst[i]:
+                    worst[i] = e
+        return tuple(worst)
 
     def max_rel_err(self, coeffs, single):
         h = both_schemes_f32 if single else both_schemes_f64
@@ -430,16 +569,37 @@ ASIN_VARIANTS = [
 ]
 
 
-def choose(fit, degrees, grid32, grid64, label, variants=VARIANTS):
-    fits = {}
+class Fits:
+    """The Remez fits of one family by degree, computed once and shared by
+    the CPU's and the GPU's selection."""
 
-    def get(n):
-        if n not in fits:
-            c, e = fit(n)
-            fits[n] = (c, e)
-            print("  %s degree %2d: minimax rel err %.3e (2^%.2f)" % (label, n, float(e), math.log2(float(e))), file=sys.stderr)
-        return fits[n]
+    def __init__(self, fit, label):
+        self.fit = fit
+        self.label = label
+        self.fits = {}
 
+    def __call__(self, n):
+        if n not in self.fits:
+            c, e = self.fit(n)
+            self.fits[n] = (c, e)
+            print("  %s degree %2d: minimax rel err %.3e (2^%.2f)" % (self.label, n, float(e), math.log2(float(e))), file=sys.stderr)
+        return self.fits[n]
+
+
+def _measure_cpu(grid, c, single):
+    """The CPU's measurement: Estrin and second-order Horner, unfused."""
+    return grid.max_rel_err(c, single), None
+
+
+def _measure_gpu(grid, c, single):
+    """The GPU's measurement: plain Horner, f32, no subnormals, unfused and
+    fused; the worse is the error, (unfused, fused) the detail."""
+    assert single
+    detail = grid.max_rel_err_gpu(c)
+    return max(detail), detail
+
+
+def choose(fits, degrees, grid32, grid64, variants=VARIANTS, measure=_measure_cpu):
     results = {}
     for name, single, target_exp in variants:
         target = 2.0**target_exp
@@ -448,21 +608,21 @@ def choose(fit, degrees, grid32, grid64, label, variants=VARIANTS):
         tried = []
         chosen = None
         for n in degrees:
-            c_mp, e_mp = get(n)
+            c_mp, e_mp = fits(n)
             c = [rnd(x) for x in c_mp]
-            err = grid.max_rel_err(c, single)
-            tried.append((n, c, err, e_mp))
+            err, detail = measure(grid, c, single)
+            tried.append((n, c, err, e_mp, detail))
             if err <= target:
-                chosen = (n, c, err, e_mp, True)
+                chosen = (n, c, err, e_mp, True, detail)
                 break
             # stop early once the error has plateaued for 3 degrees
             if len(tried) >= 4 and min(t[2] for t in tried[-3:]) >= 0.99 * min(t[2] for t in tried[:-3]):
                 break
         if chosen is None:
             best = min(t[2] for t in tried)
-            for n, c, err, e_mp in tried:
+            for n, c, err, e_mp, detail in tried:
                 if err <= best * 1.10:
-                    chosen = (n, c, err, e_mp, False)
+                    chosen = (n, c, err, e_mp, False, detail)
                     break
         results[name] = dict(
             degree=chosen[0],
@@ -470,11 +630,18 @@ def choose(fit, degrees, grid32, grid64, label, variants=VARIANTS):
             err=chosen[2],
             minimax=chosen[3],
             met=chosen[4],
+            detail=chosen[5],
             target_exp=target_exp,
             single=single,
             tried=[(t[0], t[2]) for t in tried],
         )
     return results
+
+
+def choose_gpu(fits, degrees, grid32):
+    """The GPU's tables: the f32 variants' targets and rule, measured in the
+    GPU's order (`_measure_gpu`)."""
+    return choose(fits, degrees, grid32, None, [v for v in VARIANTS if v[1]], _measure_gpu)
 
 
 def fmt_f64(v):
@@ -584,6 +751,138 @@ def generate(exp_res, log_res, direct_res, asin_res, zmax64):
         "@BOUNDS@", bounds_block(exp_res, log_res, direct_res, asin_res)
     ).rstrip("\n").split("\n")
     return "\n".join(L) + "\n"
+
+
+# ---------------------------------------------------------------------------
+# The GPU's polynomials (src/shaders/polynomials.wgsl)
+# ---------------------------------------------------------------------------
+
+# (WGSL name, CPU table prefix, variable, what it approximates, interval, note)
+WGSL_FAMILIES = (
+    ("exp2", "EXP2", "r", "2^r", "r in [-1/2, 1/2]", "c0 = 1 exactly, so p(0) = 1"),
+    ("log2_atanh", "LOG2_ATANH", "z", "2 atanh(sqrt z) / (sqrt z ln 2)", "z in [0, (3 - 2 sqrt 2)^2] = [0, %s]", ""),
+    ("log2_direct", "LOG2_DIRECT", "v", "-log2(1 - v) / v", "v in [0, 1/2]", ""),
+)
+# (WGSL tier, variant)
+WGSL_TIERS = (("precise", "F32_PRECISE"), ("fast", "F32_FAST"))
+
+_WGSL_FLOAT = re.compile(r"^(?:[0-9]+\.[0-9]+(?:e[+-]?[0-9]+)?)$")
+
+
+def wgsl_f32(v):
+    """A WGSL float literal whose value is exactly the f32 v: repr() of v as
+    a Python float, with a '.0' where repr has no point (and a unary minus
+    in front of a negative v)."""
+    v = float(v)
+    assert f32(v) == v and math.isfinite(v), v
+    s = repr(abs(v))
+    if "e" in s:
+        mant, ex = s.split("e")
+        if "." not in mant:
+            mant += ".0"
+        s = mant + "e" + ex
+    elif "." not in s:
+        s += ".0"
+    assert _WGSL_FLOAT.match(s), s
+    # round trip: the decimal reads back as exactly this f32 value
+    assert float(s) == abs(v) and f32(float(s)) == abs(v), (s, v)
+    return ("-" if math.copysign(1.0, v) < 0 else "") + s
+
+
+def wgsl_horner(coeffs, var):
+    """c0 + var * (c1 + var * (... + var * (cn))), innermost first."""
+    expr = wgsl_f32(coeffs[-1])
+    for c in reversed(coeffs[:-1]):
+        expr = "%s + %s * (%s)" % (wgsl_f32(c), var, expr)
+    return expr
+
+
+def _fmt_err_ascii(e):
+    return "%.3e ~ 2^%.2f" % (e, math.log2(e))
+
+
+def generate_wgsl(gpu, cpu, zmax64):
+    """gpu, cpu: {prefix: results}; the six functions in WGSL_FAMILIES x
+    WGSL_TIERS order."""
+    same_all = all(
+        gpu[prefix][variant]["coeffs"] == cpu[prefix][variant]["coeffs"]
+        for _, prefix, _, _, _, _ in WGSL_FAMILIES
+        for _, variant in WGSL_TIERS
+    )
+    H = []
+    H.append("// --- the polynomials (generated by scripts/fit_polynomials.py: do not edit) ---")
+    H.append("//")
+    H.append("// Generated by `python3 scripts/fit_polynomials.py`, together with")
+    H.append("// src/curves/coefficients.rs: do not edit by hand; change the script and run it.")
+    H.append("//")
+    H.append("// Near-minimax polynomials: Remez exchange on the relative error (mpmath, %d" % mp.dps)
+    H.append("// digits), coefficients rounded to nearest f32, the same fits as the CPU's. Each")
+    H.append("// table is chosen and measured for the GPU's arithmetic: evaluated in plain Horner")
+    H.append("// order, c0 + x * (c1 + x * (...)), one expression per function, in f32 with")
+    H.append("// subnormal intermediates flushed to zero, on %d grid points (rounded to f32)" % (GRID_N + 1))
+    H.append("// against a %d-digit reference, twice: unfused (an f32 rounding after every" % mp.dps)
+    H.append("// multiply and every add; fma() is not used, it is not fused everywhere) and fused")
+    H.append("// (every multiply-add contracted into one rounding, as a compiler may do); the")
+    H.append("// worse of the two is the error stated. Targets (relative error), as for the CPU's")
+    H.append("// f32 tables: precise 2^%d, fast 2^%d; the smallest degree meeting the target or,"
+             % tuple(t for _, single, t in VARIANTS if single))
+    H.append("// where the f32 rounding floor makes it unreachable (one f32 rounding alone costs")
+    H.append("// up to ~2^-24), the smallest degree within 10% of the best error of the degrees")
+    H.append("// tried.")
+    H.append("//")
+    if same_all:
+        H.append("// All six tables are identical to the CPU's f32 tables (src/curves/coefficients.rs:")
+        H.append("// same degrees, same coefficients): measured in the GPU's order, the selection")
+        H.append("// picks the same degrees.")
+    else:
+        H.append("// Not all six tables are the CPU's f32 tables (src/curves/coefficients.rs): where")
+        H.append("// one differs, the selection in the GPU's order picked another degree of the same")
+        H.append("// fits; see each function.")
+    H.append("//")
+    funcs = []
+    for wname, prefix, var, what, interval, note in WGSL_FAMILIES:
+        if "%s" in interval:
+            interval = interval % mpmath.nstr(LOG2_ZMAX, 10)
+        for tier, variant in WGSL_TIERS:
+            g = gpu[prefix][variant]
+            c = cpu[prefix][variant]
+            unfused, fused = g["detail"]
+            fname = "spotlight_poly_%s_%s" % (wname, tier)
+            H.append("// %s(%s): %s" % (fname, var, what))
+            H.append("//   on %s%s; degree %d, plain Horner." % (interval, ", " + note if note else "", g["degree"]))
+            H.append("//   Max relative error: unfused %s, fused %s;" % (_fmt_err_ascii(unfused), _fmt_err_ascii(fused)))
+            H.append("//   the worse, %s, %s." % (
+                _fmt_err_ascii(g["err"]),
+                ("meets the target 2^%d" if g["met"] else "target 2^%d unreachable in f32 (the floor):\n//   smallest degree within 10%% of the best") % g["target_exp"],
+            ))
+            if g["coeffs"] == c["coeffs"]:
+                H.append("//   The CPU's table %s_%s, identical (the CPU's orders, Estrin and" % (prefix, variant))
+            else:
+                H.append("//   Differs from the CPU's table %s_%s (degree %d; the CPU's orders, Estrin and" % (prefix, variant, c["degree"]))
+            H.append("//   second-order Horner, unfused: %s)." % _fmt_err_ascii(c["err"]))
+            funcs.append((fname, var, g))
+    L = H
+    for fname, var, g in funcs:
+        L.append("")
+        L.append("fn %s(%s: f32) -> f32 {" % (fname, var))
+        L.append("    return %s;" % wgsl_horner(g["coeffs"], var))
+        L.append("}")
+    text = "\n".join(L) + "\n"
+    check_wgsl(text, funcs)
+    return text
+
+
+def check_wgsl(text, funcs):
+    """Read the generated functions back: every literal is exactly its f32
+    coefficient, in Horner order."""
+    for fname, var, g in funcs:
+        m = re.search(r"fn %s\(%s: f32\) -> f32 \{\n    return (.*);\n\}" % (fname, var), text)
+        assert m, fname
+        lits = re.findall(r"-?[0-9]+\.[0-9]+(?:e[+-]?[0-9]+)?", m.group(1))
+        vals = [float(x) for x in lits]
+        assert vals == g["coeffs"], (fname, lits)
+        assert all(f32(v) == v for v in vals), fname
+        assert m.group(1).count("(") == len(vals) - 1, fname
 
 
 def families(exp_res, log_res, direct_res, asin_res):
@@ -924,6 +1223,7 @@ mod tests {
 
 
 def main():
+    _self_test_fma()
     print("Method: Remez exchange on relative error (mpmath, %d digits)." % mp.dps, file=sys.stderr)
     print("Building measurement grids (%d points each)..." % (GRID_N + 1), file=sys.stderr)
     ea, eb = -0.5, 0.5
@@ -933,21 +1233,36 @@ def main():
     g_log32 = Grid(0.0, zmax64, log2_atanh_ref, True)
     g_log64 = Grid(0.0, zmax64, log2_atanh_ref, False)
 
-    exp_res = choose(exp2_fit, range(1, 20), g_exp32, g_exp64, "EXP2")
-    log_res = choose(log2_fit, range(0, 16), g_log32, g_log64, "LOG2_ATANH")
+    exp_fits = Fits(exp2_fit, "EXP2")
+    exp_res = choose(exp_fits, range(1, 20), g_exp32, g_exp64)
+    log_fits = Fits(log2_fit, "LOG2_ATANH")
+    log_res = choose(log_fits, range(0, 16), g_log32, g_log64)
     vmax = float(LOG2_DIRECT_VMAX)
     g_dir32 = Grid(0.0, vmax, log2_direct_ref, True)
     g_dir64 = Grid(0.0, vmax, log2_direct_ref, False)
-    direct_res = choose(log2_direct_fit, range(0, 26), g_dir32, g_dir64, "LOG2_DIRECT")
+    direct_fits = Fits(log2_direct_fit, "LOG2_DIRECT")
+    direct_res = choose(direct_fits, range(0, 26), g_dir32, g_dir64)
     ymax = float(ASIN_YMAX)
     g_asin32 = Grid(0.0, ymax, asin_ref, True)
     g_asin64 = Grid(0.0, ymax, asin_ref, False)
-    asin_res = choose(asin_fit, range(1, 30), g_asin32, g_asin64, "ASIN", ASIN_VARIANTS)
+    asin_res = choose(Fits(asin_fit, "ASIN"), range(1, 30), g_asin32, g_asin64, ASIN_VARIANTS)
+
+    print("GPU tables (plain Horner, f32, no subnormals, unfused and fused)...", file=sys.stderr)
+    gpu_exp = choose_gpu(exp_fits, range(1, 20), g_exp32)
+    gpu_log = choose_gpu(log_fits, range(0, 16), g_log32)
+    gpu_direct = choose_gpu(direct_fits, range(0, 26), g_dir32)
 
     text = generate(exp_res, log_res, direct_res, asin_res, zmax64)
     os.makedirs(os.path.dirname(OUT_PATH), exist_ok=True)
     with open(OUT_PATH, "w", encoding="utf-8", newline="\n") as fh:
         fh.write(text)
+
+    gpu = {"EXP2": gpu_exp, "LOG2_ATANH": gpu_log, "LOG2_DIRECT": gpu_direct}
+    cpu = {"EXP2": exp_res, "LOG2_ATANH": log_res, "LOG2_DIRECT": direct_res}
+    wgsl = generate_wgsl(gpu, cpu, zmax64)
+    os.makedirs(os.path.dirname(WGSL_PATH), exist_ok=True)
+    with open(WGSL_PATH, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write(wgsl)
 
     print("Method: Remez exchange on relative error (mpmath, %d digits), coefficients rounded to nearest," % mp.dps)
     print("error measured by both evaluation schemes in the target precision on %d points." % (GRID_N + 1))
@@ -973,7 +1288,33 @@ def main():
             r = res[name]
             print("  %-24s %s" % (prefix + "_" + name, ", ".join("%d: 2^%.2f" % (n, math.log2(e)) for n, e in r["tried"])))
     print()
+    print("GPU (src/shaders/polynomials.wgsl): plain Horner in f32, no subnormals, unfused and fused, worse kept.")
+    print()
+    print("%-24s %6s %-22s %-22s %-10s %-5s %s" % ("variant", "degree", "unfused", "fused", "target", "met", "vs CPU table"))
+    for _, prefix, _, _, _, _ in WGSL_FAMILIES:
+        for _, variant in WGSL_TIERS:
+            g, c = gpu[prefix][variant], cpu[prefix][variant]
+            print(
+                "%-24s %6d %-22s %-22s %-10s %-5s %s"
+                % (
+                    prefix + "_" + variant,
+                    g["degree"],
+                    fmt_err(g["detail"][0]),
+                    fmt_err(g["detail"][1]),
+                    "2^%d" % g["target_exp"],
+                    "yes" if g["met"] else "NO",
+                    "same" if g["coeffs"] == c["coeffs"] else "differs (CPU degree %d)" % c["degree"],
+                )
+            )
+    print()
+    print("GPU degrees tried (degree: measured error, worse of unfused and fused):")
+    for _, prefix, _, _, _, _ in WGSL_FAMILIES:
+        for _, variant in WGSL_TIERS:
+            r = gpu[prefix][variant]
+            print("  %-24s %s" % (prefix + "_" + variant, ", ".join("%d: 2^%.2f" % (n, math.log2(e)) for n, e in r["tried"])))
+    print()
     print("wrote", os.path.relpath(OUT_PATH))
+    print("wrote", os.path.relpath(WGSL_PATH))
 
 
 if __name__ == "__main__":
