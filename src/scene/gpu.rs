@@ -134,9 +134,9 @@ fn node_entry(n: &FlatNode, first_light: u32) -> GpuSetEntry {
 /// as they are; values beyond `f32`'s range to its largest finite one).
 fn f32_towards(x: f64, towards: f64) -> f32 {
     let r = x as f32;
-    let r = if f64::from(r) == x || x.is_nan() {
-        r
-    } else if (f64::from(r) > x) == (towards > x) {
+    // Kept if exact, NaN, or already on the side asked for.
+    let kept = f64::from(r) == x || x.is_nan() || (f64::from(r) > x) == (towards > x);
+    let r = if kept {
         r
     } else if towards > x {
         r.next_up()
