@@ -122,8 +122,8 @@ const HARD_BUILTINS: [(u32, &str); 23] = [
 ];
 
 /// The bits of 2^100 and 2^-100, the thresholds of `spotlight_offset`'s
-/// rare branches (`SPOTLIGHT_BIG`, `SPOTLIGHT_MAX_DIST2`,
-/// `SPOTLIGHT_MIN_DIST2`).
+/// rare branch (`SPOTLIGHT_BIG`, `SPOTLIGHT_MAX_DIST_SQ`,
+/// `SPOTLIGHT_MIN_DIST_SQ`).
 const RARE_BRANCH_CONSTANTS: [u32; 2] = [0x7180_0000, 0x0d80_0000];
 
 /// Which WGSL the configuration evaluates.

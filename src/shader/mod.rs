@@ -141,7 +141,7 @@ pub struct GpuFade {
 #[cfg_attr(feature = "bytemuck", derive(bytemuck::Pod, bytemuck::Zeroable))]
 pub struct GpuSpotLight {
     location: [f32; 3],
-    lit_sin2: f32,
+    lit_sin_squared: f32,
     axis: [f32; 3],
     reserved: f32,
     profile: GpuProfile,
@@ -233,7 +233,7 @@ impl GpuSpotLight {
     pub fn to_bytes(&self) -> [u8; 96] {
         Words::new()
             .f32s(&self.location)
-            .f32s(&[self.lit_sin2])
+            .f32s(&[self.lit_sin_squared])
             .f32s(&self.axis)
             .f32s(&[self.reserved])
             .profile(&self.profile)
@@ -326,7 +326,7 @@ impl SpotLight {
         let m = self.model();
         GpuSpotLight {
             location: m.location,
-            lit_sin2: m.lit_sin2,
+            lit_sin_squared: m.lit_sin2,
             axis: m.axis,
             reserved: 0.0,
             profile: GpuProfile::new(&m.profile, m.fast),
@@ -391,16 +391,18 @@ mod tests {
             "SpotlightFade" => {
                 fields!(GpuFade; kind, fast, d0_significand, exponent_offset, power, power_hi, power_lo, reserved)
             }
-            "SpotLight" => fields!(GpuSpotLight; location, lit_sin2, axis, reserved, profile, fade),
+            "SpotLight" => {
+                fields!(GpuSpotLight; location, lit_sin_squared, axis, reserved, profile, fade)
+            }
             "PointLight" => fields!(GpuPointLight; location, reserved, fade),
             "CylinderLight" => {
                 let (size, mut f) = fields!(GpuCylinderLight; location, falloff_significand, axis, falloff_exponent, inv_falloff);
-                // The Rust struct holds WGSL's reserved0..2 as one array.
+                // The Rust struct holds WGSL's reserved_a..c as one array.
                 let at = offset_of!(GpuCylinderLight, reserved);
                 f.extend([
-                    ("reserved0", at),
-                    ("reserved1", at + 4),
-                    ("reserved2", at + 8),
+                    ("reserved_a", at),
+                    ("reserved_b", at + 4),
+                    ("reserved_c", at + 8),
                 ]);
                 f.extend([
                     ("profile", offset_of!(GpuCylinderLight, profile)),
@@ -505,7 +507,7 @@ mod tests {
         let word = |i: usize| u32::from_ne_bytes(bytes[4 * i..4 * i + 4].try_into().unwrap());
         assert_eq!(f32::from_bits(word(0)), 1.0);
         assert_eq!(f32::from_bits(word(2)), 3.0);
-        assert_eq!(f32::from_bits(word(3)), p.lit_sin2);
+        assert_eq!(f32::from_bits(word(3)), p.lit_sin_squared);
         assert_eq!(f32::from_bits(word(10)), 7.5); // profile.tightness
         assert_eq!(word(13), 3); // profile.power: real, direct log2 (falloff 45° < 60°)
         assert_eq!(word(16), 1); // fade.kind: classic

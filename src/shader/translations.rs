@@ -7,9 +7,10 @@
 //! and the functions `spot_intensity`, `cylinder_intensity` and
 //! `point_intensity` under their WGSL names, with the layout of
 //! [`GpuSpotLight`](super::GpuSpotLight) and its siblings, and no bindings
-//! or entry points. naga appends `_` to the names that end in a digit
-//! (the member `lit_sin2` is `lit_sin2_`, for one); each file's header
-//! comment lists them, with the naga version and how to use the file.
+//! or entry points. naga appends `_` to the names that end in a digit or
+//! are keywords of the target language (none of the structs' members, and
+//! none of the public names); each file's header comment lists them, with
+//! the naga version and how to use the file.
 
 /// The module in GLSL 4.50 (core), for any stage. Insert it right after
 /// the shader's `#version 450` line (by concatenation or an

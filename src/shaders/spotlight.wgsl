@@ -76,9 +76,10 @@ struct SpotlightFade {
 
 struct SpotLight {
     location: vec3<f32>,
-    // sin² of the widest lit angle, widened: points with
-    // |d × a|² >= lit_sin2 · |d|² are dark (2 when the light reaches 90°).
-    lit_sin2: f32,
+    // sin² of the widest lit angle, widened (2 when the light reaches 90°):
+    // points with |d × a|² >= lit_sin_squared · |d|² are dark. For a
+    // renderer's own culling; the band gives those points 0 anyway.
+    lit_sin_squared: f32,
     // Unit vector from the location towards point_at.
     axis: vec3<f32>,
     reserved: f32,
@@ -96,9 +97,9 @@ struct CylinderLight {
     // 1 / falloff, for the points that need no rescaling (0 when the
     // falloff is so small or large that every point is rescaled).
     inv_falloff: f32,
-    reserved0: f32,
-    reserved1: f32,
-    reserved2: f32,
+    reserved_a: f32,
+    reserved_b: f32,
+    reserved_c: f32,
     profile: SpotlightProfile,
     fade: SpotlightFade,
 }
@@ -117,21 +118,17 @@ fn spot_intensity(light: SpotLight, point: vec3<f32>) -> f32 {
         return 0.0;
     }
     let d = offset.d;
-    let a = light.axis;
-    // Unfused and in the CPU kernel's order.
-    let k = d.x * a.x + d.y * a.y + d.z * a.z;
-    let dist2 = d.x * d.x + d.y * d.y + d.z * d.z;
-    // The hard cut at 90°, and the widest lit cone: dark points skip the
-    // square root, the division, the profile and the fade.
+    let k = dot(d, light.axis);
+    // The hard cut at 90°. (The CPU kernels also skip whole chunks outside
+    // the widest lit cone; per point on a GPU that is a divergent branch
+    // that saves nothing the band does not give anyway.)
     if (!(k > 0.0)) {
         return 0.0;
     }
-    let perp2 = spotlight_perpendicular2(a, d);
-    if (!(perp2 < light.lit_sin2 * dist2)) {
-        return 0.0;
-    }
+    let dist2 = dot(d, d);
+    let c = cross(d, light.axis);
     let dist = sqrt(dist2);
-    let u = perp2 / (dist * (dist + k));
+    let u = dot(c, c) / (dist * (dist + k));
     let value = spotlight_shade(light.profile, u);
     return spotlight_apply_fade(light.fade, value, dist, offset.shift);
 }
@@ -142,12 +139,12 @@ fn cylinder_intensity(light: CylinderLight, point: vec3<f32>) -> f32 {
         return 0.0;
     }
     let d = offset.d;
-    let a = light.axis;
-    let k = d.x * a.x + d.y * a.y + d.z * a.z;
+    let k = dot(d, light.axis);
     if (!(k > 0.0)) {
         return 0.0;
     }
-    let rho = sqrt(spotlight_perpendicular2(a, d));
+    let c = cross(d, light.axis);
+    let rho = sqrt(dot(c, c));
     var u: f32;
     if (offset.shift == 0.0 && light.inv_falloff > 0.0) {
         u = rho * light.inv_falloff;
@@ -171,18 +168,17 @@ fn point_intensity(light: PointLight, point: vec3<f32>) -> f32 {
     if (!offset.valid) {
         return 0.0;
     }
-    let d = offset.d;
-    let dist = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-    return spotlight_apply_fade(light.fade, 1.0, dist, offset.shift);
+    return spotlight_apply_fade(light.fade, 1.0, length(offset.d), offset.shift);
 }
 
 // --- geometry --------------------------------------------------------------------
 
-// The offset of a point from a light, as d · 2^shift: d is the offset
-// itself unless its squared length would leave [2^-100, 2^100] (or the
-// coordinates are so large that the subtraction could overflow), in which
-// case it is rescaled by a power of two. Invalid for non-finite points and
-// at the light's location.
+// The offset of a point from a light, as d · 2^shift: the plain difference
+// unless its squared length is outside [2^-100, 2^100] (which takes in
+// overflowed, infinite and NaN differences too), in which case it is
+// recomputed and rescaled by a power of two. Invalid for non-finite
+// points and at the light's location. The test of the common case is the
+// only cost most points pay.
 struct SpotlightOffset {
     d: vec3<f32>,
     // An integer.
@@ -191,59 +187,50 @@ struct SpotlightOffset {
 }
 
 // Squared distances the plain path takes: 2^-100 and 2^100.
-const SPOTLIGHT_MIN_DIST2: f32 = 7.888609052210118e-31;
-const SPOTLIGHT_MAX_DIST2: f32 = 1.2676506002282294e30;
+const SPOTLIGHT_MIN_DIST_SQ: f32 = 7.888609052210118e-31;
+const SPOTLIGHT_MAX_DIST_SQ: f32 = 1.2676506002282294e30;
 // Coordinates from 2^100 on are scaled by 2^-64 before the subtraction.
 const SPOTLIGHT_BIG: f32 = 1.2676506002282294e30;
 const SPOTLIGHT_BIG_SCALE: f32 = 5.421010862427522e-20;
 
 fn spotlight_offset(location: vec3<f32>, point: vec3<f32>) -> SpotlightOffset {
-    var result: SpotlightOffset;
-    result.valid = false;
-    result.shift = 0.0;
-    result.d = vec3<f32>(0.0);
+    var result = SpotlightOffset(point - location, 0.0, true);
+    let dist2 = dot(result.d, result.d);
+    if (!(dist2 >= SPOTLIGHT_MIN_DIST_SQ && dist2 <= SPOTLIGHT_MAX_DIST_SQ)) {
+        result = spotlight_rescaled_offset(location, point);
+    }
+    return result;
+}
+
+// The rare case of spotlight_offset.
+fn spotlight_rescaled_offset(location: vec3<f32>, point: vec3<f32>) -> SpotlightOffset {
+    var result = SpotlightOffset(vec3<f32>(0.0), 0.0, false);
     // Non-finite coordinates, by their bits (a shader compiler may assume
     // that floats are finite and fold an isinf or isnan test away).
     let bits = bitcast<vec3<u32>>(point) & vec3<u32>(0x7f800000u);
     if (any(bits == vec3<u32>(0x7f800000u))) {
         return result;
     }
-    let largest = max(spotlight_max3(abs(point)), spotlight_max3(abs(location)));
-    var d: vec3<f32>;
-    var shift = 0.0;
-    if (largest >= SPOTLIGHT_BIG) {
+    var d = point - location;
+    if (max(spotlight_max_component(abs(point)), spotlight_max_component(abs(location))) >= SPOTLIGHT_BIG) {
+        // The difference could overflow: take it at 2^-64 (exact).
         d = point * SPOTLIGHT_BIG_SCALE - location * SPOTLIGHT_BIG_SCALE;
-        shift = 64.0;
-    } else {
-        d = point - location;
+        result.shift = 64.0;
     }
-    let dist2 = d.x * d.x + d.y * d.y + d.z * d.z;
-    if (!(dist2 >= SPOTLIGHT_MIN_DIST2 && dist2 <= SPOTLIGHT_MAX_DIST2)) {
-        let m = spotlight_max3(abs(d));
-        if (!(m > 0.0)) {
-            return result;
-        }
-        // Scale the largest component into [1, 2), in two exact steps.
-        let e = spotlight_exponent(m);
-        let half = floor(0.5 * e);
-        d = d * spotlight_pow2i(-half) * spotlight_pow2i(half - e);
-        shift = shift + e;
+    let m = spotlight_max_component(abs(d));
+    if (!(m > 0.0)) {
+        return result;
     }
-    result.d = d;
-    result.shift = shift;
+    // Scale the largest component into [1, 2), in two exact steps.
+    let e = spotlight_exponent(m);
+    let half = floor(0.5 * e);
+    result.d = d * spotlight_pow2i(-half) * spotlight_pow2i(half - e);
+    result.shift = result.shift + e;
     result.valid = true;
     return result;
 }
 
-// |d × a|², unfused, in the CPU kernel's order.
-fn spotlight_perpendicular2(a: vec3<f32>, d: vec3<f32>) -> f32 {
-    let cx = d.y * a.z - d.z * a.y;
-    let cy = d.z * a.x - d.x * a.z;
-    let cz = d.x * a.y - d.y * a.x;
-    return cx * cx + cy * cy + cz * cz;
-}
-
-fn spotlight_max3(v: vec3<f32>) -> f32 {
+fn spotlight_max_component(v: vec3<f32>) -> f32 {
     return max(v.x, max(v.y, v.z));
 }
 
@@ -270,30 +257,22 @@ fn spotlight_shade(p: SpotlightProfile, u: f32) -> f32 {
     return power * band;
 }
 
-// x^n by square-and-multiply, n >= 1 (the crate sends only small n here:
-// each multiply rounds, and the errors add up to about n/2 ulps).
+// x^n for n in [1, 8] (the crate sends only those here: each multiply
+// rounds, and the errors add up to about n/2 ulps), by squaring, with no
+// loop: x, x², x⁴ and x⁸ picked by the bits of n.
 fn spotlight_powi(x: f32, n: u32) -> f32 {
-    var base = x;
-    var acc = 1.0;
-    var e = n;
-    loop {
-        if ((e & 1u) == 1u) {
-            acc = acc * base;
-        }
-        e = e >> 1u;
-        if (e == 0u) {
-            break;
-        }
-        base = base * base;
-    }
-    return acc;
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let low = select(1.0, x, (n & 1u) != 0u) * select(1.0, x2, (n & 2u) != 0u);
+    return low * select(1.0, x4, (n & 4u) != 0u) * select(1.0, x8, (n & 8u) != 0u);
 }
 
 // 2^-64: powers below it are returned as 0.
 const SPOTLIGHT_FLUSH: f32 = -64.0;
 const SPOTLIGHT_FLUSH_VALUE: f32 = 5.421010862427522e-20;
 const SPOTLIGHT_LOG2_E: f32 = 1.4426950408889634;
-const SPOTLIGHT_SQRT_2: f32 = 1.4142135623730951;
+const SPOTLIGHT_SQRT_TWO: f32 = 1.4142135623730951;
 
 // (1 − v)^t for v in [0, 1] and t > 0, as 2^(t · log2(1 − v)).
 fn spotlight_pow_one_minus(v: f32, t: f32, fast: bool) -> f32 {
@@ -355,7 +334,7 @@ fn spotlight_fade_power(f: SpotlightFade, y: f32, extra: f32) -> f32 {
 fn spotlight_log2_parts(y: f32, fast: bool) -> vec2<f32> {
     var m = spotlight_significand(y);
     var e = spotlight_exponent(y);
-    if (m >= SPOTLIGHT_SQRT_2) {
+    if (m >= SPOTLIGHT_SQRT_TWO) {
         m = m * 0.5;
         e = e + 1.0;
     }
@@ -371,11 +350,10 @@ fn spotlight_log2_parts(y: f32, fast: bool) -> vec2<f32> {
 
 // 2^z for z <= 0, 0 below 2^-64.
 fn spotlight_exp2_nonpositive(z: f32, fast: bool) -> f32 {
-    if (!(z >= SPOTLIGHT_FLUSH)) {
-        return 0.0;
-    }
-    let n = round(z);
-    return spotlight_exp2_reduced(z - n, fast) * spotlight_pow2i(n);
+    let zc = max(z, SPOTLIGHT_FLUSH);
+    let n = round(zc);
+    let value = spotlight_exp2_reduced(zc - n, fast) * spotlight_pow2i(n);
+    return select(0.0, value, z >= SPOTLIGHT_FLUSH);
 }
 
 // 2^(hi + lo), clamped to [2^-64, 2^64]: the reduction keeps every bit of lo

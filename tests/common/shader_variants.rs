@@ -232,25 +232,19 @@ pub fn builtin_pow_variant_of(source: &str) -> String {
     )
 }
 
-/// `source` (the crate's module or [`builtin_pow_variant`]) with the two
-/// rare branches of `spotlight_offset` forced off: the pre-scaling of
-/// coordinates from 2^100 on and the rescaling of offsets whose squared
-/// length leaves [2^-100, 2^100]. Each condition becomes `false`, so the
-/// offset is always the plain `point − location` with shift 0. Only for
-/// measuring the common path: the result is wrong for such points.
+/// `source` (the crate's module or [`builtin_pow_variant`]) with the rare
+/// branch of `spotlight_offset` forced off: the recomputation (and
+/// rescaling) of offsets whose squared length leaves [2^-100, 2^100],
+/// non-finite and overflowed ones included. The condition becomes `false`,
+/// so the offset is always the plain `point − location` with shift 0. Only
+/// for measuring the common path: the result is wrong for such points.
 ///
 /// # Panics
-/// If either condition is not found exactly once.
+/// If the condition is not found exactly once.
 pub fn main_path_variant(source: &str) -> String {
-    let source = replace_once(
-        source,
-        "if (largest >= SPOTLIGHT_BIG) {",
-        "if (false) {",
-        "the big-coordinate branch of spotlight_offset",
-    );
     replace_once(
-        &source,
-        "if (!(dist2 >= SPOTLIGHT_MIN_DIST2 && dist2 <= SPOTLIGHT_MAX_DIST2)) {",
+        source,
+        "if (!(dist2 >= SPOTLIGHT_MIN_DIST_SQ && dist2 <= SPOTLIGHT_MAX_DIST_SQ)) {",
         "if (false) {",
         "the rescaling branch of spotlight_offset",
     )
