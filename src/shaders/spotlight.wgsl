@@ -250,7 +250,7 @@ fn spotlight_shade(p: SpotlightProfile, u: f32) -> f32 {
     if (p.power == 1u) {
         power = select(0.0, spotlight_powi(1.0 - min(u, p.int_u_max), p.int_power), u <= p.int_u_max);
     } else if (p.power == 2u) {
-        power = spotlight_pow_one_minus(min(u, 1.0), p.tightness, p.fast != 0u);
+        power = spotlight_pow_one_minus(u, p.tightness, p.fast != 0u);
     } else if (p.power == 3u) {
         power = spotlight_pow_one_minus_near(u, p.tightness, p.fast != 0u);
     }
@@ -274,15 +274,21 @@ const SPOTLIGHT_FLUSH_VALUE: f32 = 5.421010862427522e-20;
 const SPOTLIGHT_LOG2_E: f32 = 1.4426950408889634;
 const SPOTLIGHT_SQRT_TWO: f32 = 1.4142135623730951;
 
-// (1 − v)^t for v in [0, 1] and t > 0, as 2^(t · log2(1 − v)).
+// (1 − v)^t for v in [0, 1] (a little more counts as 1) and t > 0, as
+// 2^(t · log2(1 − v)).
 fn spotlight_pow_one_minus(v: f32, t: f32, fast: bool) -> f32 {
     let y = max(1.0 - v, SPOTLIGHT_FLUSH_VALUE);
-    // y = fl(1 − v) misses `lost`, which is exact; log(y + lost) is
-    // log y + lost / y, and 1/y is 2 − y closely enough for so small a term.
-    let lost = (1.0 - y) - v;
-    let correction = lost * (2.0 - y);
     let parts = spotlight_log2_parts(y, fast);
-    let log2_y = correction * SPOTLIGHT_LOG2_E + (parts.x + parts.y);
+    var log2_y = parts.x + parts.y;
+    if (!fast || t > 1024.0) {
+        // y = fl(1 − v) misses `lost` = (1 − y) − v, which is exact, and
+        // log2(y + lost) = log2 y + lost / (y ln 2). `lost` is nonzero only
+        // for y in [1/2, 1) (below, 1 − v is exact), where taking 1/y as 1
+        // costs under 2^-25 in (1 − v)^t, whatever t. The fast tier does
+        // without up to t = 1024: |lost / y| <= 2^-24 costs at most
+        // t · 2^-24 <= 2^-14 in (1 − v)^t.
+        log2_y = ((1.0 - y) - v) * SPOTLIGHT_LOG2_E + log2_y;
+    }
     return spotlight_exp2_nonpositive(t * log2_y, fast);
 }
 

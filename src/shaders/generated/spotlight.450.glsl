@@ -21,13 +21,7 @@
 //
 // Names: the structs SpotLight, CylinderLight and PointLight and the functions
 // spot_intensity, cylinder_intensity and point_intensity keep their WGSL
-// names. naga appends `_` to names that end in a digit or that the language
-// reserves: lit_sin2 is lit_sin2_, reserved0 is reserved0_, reserved1 is
-// reserved1_, reserved2 is reserved2_, SPOTLIGHT_MIN_DIST2 is
-// SPOTLIGHT_MIN_DIST2_, SPOTLIGHT_MAX_DIST2 is SPOTLIGHT_MAX_DIST2_,
-// SPOTLIGHT_SQRT_2 is SPOTLIGHT_SQRT_2_, spotlight_max3 is spotlight_max3_,
-// spotlight_perpendicular2 is spotlight_perpendicular2_. (Member names do not
-// change the layout.) Function parameters and locals may be renamed too.
+// names. So does every other name.
 
 struct SpotlightProfile {
     float u_edge;
@@ -51,7 +45,7 @@ struct SpotlightFade {
 };
 struct SpotLight {
     vec3 location;
-    float lit_sin2_;
+    float lit_sin_squared;
     vec3 axis;
     float reserved;
     SpotlightProfile profile;
@@ -63,9 +57,9 @@ struct CylinderLight {
     vec3 axis;
     float falloff_exponent;
     float inv_falloff;
-    float reserved0_;
-    float reserved1_;
-    float reserved2_;
+    float reserved_a;
+    float reserved_b;
+    float reserved_c;
     SpotlightProfile profile;
     SpotlightFade fade;
 };
@@ -79,18 +73,18 @@ struct SpotlightOffset {
     float shift;
     bool valid;
 };
+const float SPOTLIGHT_MIN_DIST_SQ = 7.888609e-31;
+const float SPOTLIGHT_MAX_DIST_SQ = 1.2676506e30;
 const float SPOTLIGHT_BIG = 1.2676506e30;
 const float SPOTLIGHT_BIG_SCALE = 5.421011e-20;
-const float SPOTLIGHT_MIN_DIST2_ = 7.888609e-31;
-const float SPOTLIGHT_MAX_DIST2_ = 1.2676506e30;
 const float SPOTLIGHT_FLUSH_VALUE = 5.421011e-20;
-const float SPOTLIGHT_SQRT_2_ = 1.4142135;
+const float SPOTLIGHT_SQRT_TWO = 1.4142135;
 const float SPOTLIGHT_LOG2_E = 1.442695;
 const float SPOTLIGHT_FLUSH = -64.0;
 const float SPOTLIGHT_MIN_NORMAL = 1.1754944e-38;
 
 
-float spotlight_max3_(vec3 v) {
+float spotlight_max_component(vec3 v) {
     return max(v.x, max(v.y, v.z));
 }
 
@@ -102,98 +96,67 @@ float spotlight_pow2i(float n) {
     return uintBitsToFloat((uint((int(n) + 127)) << 23u));
 }
 
-SpotlightOffset spotlight_offset(vec3 location, vec3 point) {
+SpotlightOffset spotlight_rescaled_offset(vec3 location, vec3 point) {
     SpotlightOffset result = SpotlightOffset(vec3(0.0), 0.0, false);
     vec3 d = vec3(0.0);
-    float shift = 0.0;
-    bool local = false;
-    result.valid = false;
-    result.shift = 0.0;
-    result.d = vec3(0.0);
     uvec3 bits = (floatBitsToUint(point) & uvec3(2139095040u));
     if (any(equal(bits, uvec3(2139095040u)))) {
-        SpotlightOffset _e18 = result;
-        return _e18;
+        SpotlightOffset _e16 = result;
+        return _e16;
     }
-    float _e20 = spotlight_max3_(abs(point));
-    float _e22 = spotlight_max3_(abs(location));
-    float largest = max(_e20, _e22);
-    if ((largest >= SPOTLIGHT_BIG)) {
+    d = (point - location);
+    float _e20 = spotlight_max_component(abs(point));
+    float _e22 = spotlight_max_component(abs(location));
+    if ((max(_e20, _e22) >= SPOTLIGHT_BIG)) {
         d = ((point * SPOTLIGHT_BIG_SCALE) - (location * SPOTLIGHT_BIG_SCALE));
-        shift = 64.0;
-    } else {
-        d = (point - location);
+        result.shift = 64.0;
     }
-    float _e37 = d.x;
-    float _e39 = d.x;
-    float _e42 = d.y;
-    float _e44 = d.y;
-    float _e48 = d.z;
-    float _e50 = d.z;
-    float dist2_ = (((_e37 * _e39) + (_e42 * _e44)) + (_e48 * _e50));
-    if ((dist2_ >= SPOTLIGHT_MIN_DIST2_)) {
-        local = (dist2_ <= SPOTLIGHT_MAX_DIST2_);
+    vec3 _e33 = d;
+    float _e35 = spotlight_max_component(abs(_e33));
+    if (!((_e35 > 0.0))) {
+        SpotlightOffset _e39 = result;
+        return _e39;
+    }
+    float _e40 = spotlight_exponent(_e35);
+    float half_ = floor((0.5 * _e40));
+    vec3 _e45 = d;
+    float _e47 = spotlight_pow2i(-(half_));
+    float _e50 = spotlight_pow2i((half_ - _e40));
+    result.d = ((_e45 * _e47) * _e50);
+    float _e54 = result.shift;
+    result.shift = (_e54 + _e40);
+    result.valid = true;
+    SpotlightOffset _e58 = result;
+    return _e58;
+}
+
+SpotlightOffset spotlight_offset(vec3 location_1, vec3 point_1) {
+    SpotlightOffset result_1 = SpotlightOffset(vec3(0.0), 0.0, false);
+    bool local = false;
+    result_1 = SpotlightOffset((point_1 - location_1), 0.0, true);
+    vec3 _e8 = result_1.d;
+    vec3 _e10 = result_1.d;
+    float dist2_ = dot(_e8, _e10);
+    if ((dist2_ >= SPOTLIGHT_MIN_DIST_SQ)) {
+        local = (dist2_ <= SPOTLIGHT_MAX_DIST_SQ);
     } else {
         local = false;
     }
-    bool _e60 = local;
-    if (!(_e60)) {
-        vec3 _e62 = d;
-        float _e64 = spotlight_max3_(abs(_e62));
-        if (!((_e64 > 0.0))) {
-            SpotlightOffset _e68 = result;
-            return _e68;
-        }
-        float _e69 = spotlight_exponent(_e64);
-        float half_ = floor((0.5 * _e69));
-        vec3 _e73 = d;
-        float _e75 = spotlight_pow2i(-(half_));
-        float _e78 = spotlight_pow2i((half_ - _e69));
-        d = ((_e73 * _e75) * _e78);
-        float _e80 = shift;
-        shift = (_e80 + _e69);
+    bool _e19 = local;
+    if (!(_e19)) {
+        SpotlightOffset _e21 = spotlight_rescaled_offset(location_1, point_1);
+        result_1 = _e21;
     }
-    vec3 _e83 = d;
-    result.d = _e83;
-    float _e85 = shift;
-    result.shift = _e85;
-    result.valid = true;
-    SpotlightOffset _e88 = result;
-    return _e88;
-}
-
-float spotlight_perpendicular2_(vec3 a, vec3 d_1) {
-    float cx = ((d_1.y * a.z) - (d_1.z * a.y));
-    float cy = ((d_1.z * a.x) - (d_1.x * a.z));
-    float cz = ((d_1.x * a.y) - (d_1.y * a.x));
-    return (((cx * cx) + (cy * cy)) + (cz * cz));
+    SpotlightOffset _e22 = result_1;
+    return _e22;
 }
 
 float spotlight_powi(float x_1, uint n_1) {
-    float base = 0.0;
-    float acc = 1.0;
-    uint e = 0u;
-    base = x_1;
-    e = n_1;
-    while(true) {
-        uint _e6 = e;
-        if (((_e6 & 1u) == 1u)) {
-            float _e11 = acc;
-            float _e12 = base;
-            acc = (_e11 * _e12);
-        }
-        uint _e14 = e;
-        e = (_e14 >> 1u);
-        uint _e17 = e;
-        if ((_e17 == 0u)) {
-            break;
-        }
-        float _e20 = base;
-        float _e21 = base;
-        base = (_e20 * _e21);
-    }
-    float _e23 = acc;
-    return _e23;
+    float x2_ = (x_1 * x_1);
+    float x4_ = (x2_ * x2_);
+    float x8_ = (x4_ * x4_);
+    float low = ((((n_1 & 1u) != 0u) ? x_1 : 1.0) * (((n_1 & 2u) != 0u) ? x2_ : 1.0));
+    return ((low * (((n_1 & 4u) != 0u) ? x4_ : 1.0)) * (((n_1 & 8u) != 0u) ? x8_ : 1.0));
 }
 
 float spotlight_significand(float x_2) {
@@ -210,18 +173,18 @@ float spotlight_poly_log2_atanh_precise(float z_1) {
 
 vec2 spotlight_log2_parts(float y, bool fast) {
     float m = 0.0;
-    float e_1 = 0.0;
+    float e = 0.0;
     float g = 0.0;
     float _e2 = spotlight_significand(y);
     m = _e2;
     float _e4 = spotlight_exponent(y);
-    e_1 = _e4;
+    e = _e4;
     float _e6 = m;
-    if ((_e6 >= SPOTLIGHT_SQRT_2_)) {
+    if ((_e6 >= SPOTLIGHT_SQRT_TWO)) {
         float _e9 = m;
         m = (_e9 * 0.5);
-        float _e12 = e_1;
-        e_1 = (_e12 + 1.0);
+        float _e12 = e;
+        e = (_e12 + 1.0);
     }
     float _e15 = m;
     float _e18 = m;
@@ -233,7 +196,7 @@ vec2 spotlight_log2_parts(float y, bool fast) {
         float _e26 = spotlight_poly_log2_atanh_precise((s * s));
         g = _e26;
     }
-    float _e27 = e_1;
+    float _e27 = e;
     float _e28 = g;
     return vec2(_e27, (s * _e28));
 }
@@ -256,23 +219,33 @@ float spotlight_exp2_reduced(float r_2, bool fast_1) {
 }
 
 float spotlight_exp2_nonpositive(float z_2, bool fast_2) {
-    if (!((z_2 >= SPOTLIGHT_FLUSH))) {
-        return 0.0;
-    }
-    float n_2 = roundEven(z_2);
-    float _e8 = spotlight_exp2_reduced((z_2 - n_2), fast_2);
-    float _e9 = spotlight_pow2i(n_2);
-    return (_e8 * _e9);
+    float zc = max(z_2, SPOTLIGHT_FLUSH);
+    float n_2 = roundEven(zc);
+    float _e6 = spotlight_exp2_reduced((zc - n_2), fast_2);
+    float _e7 = spotlight_pow2i(n_2);
+    float value_1 = (_e6 * _e7);
+    return ((z_2 >= SPOTLIGHT_FLUSH) ? value_1 : 0.0);
 }
 
 float spotlight_pow_one_minus(float v_1, float t, bool fast_3) {
+    float log2_y = 0.0;
+    bool local_1 = false;
     float y_2 = max((1.0 - v_1), SPOTLIGHT_FLUSH_VALUE);
-    float lost = ((1.0 - y_2) - v_1);
-    float correction = (lost * (2.0 - y_2));
-    vec2 _e13 = spotlight_log2_parts(y_2, fast_3);
-    float log2_y = ((correction * SPOTLIGHT_LOG2_E) + (_e13.x + _e13.y));
-    float _e21 = spotlight_exp2_nonpositive((t * log2_y), fast_3);
-    return _e21;
+    vec2 _e7 = spotlight_log2_parts(y_2, fast_3);
+    log2_y = (_e7.x + _e7.y);
+    if (!(!(fast_3))) {
+        local_1 = (t > 1024.0);
+    } else {
+        local_1 = true;
+    }
+    bool _e19 = local_1;
+    if (_e19) {
+        float _e25 = log2_y;
+        log2_y = ((((1.0 - y_2) - v_1) * SPOTLIGHT_LOG2_E) + _e25);
+    }
+    float _e27 = log2_y;
+    float _e29 = spotlight_exp2_nonpositive((t * _e27), fast_3);
+    return _e29;
 }
 
 float spotlight_poly_log2_direct_fast(float v_2) {
@@ -314,18 +287,18 @@ float spotlight_shade(SpotlightProfile p, float u) {
         power = ((u <= p.int_u_max) ? _e37 : 0.0);
     } else {
         if ((p.power == 2u)) {
-            float _e51 = spotlight_pow_one_minus(min(u, 1.0), p.tightness, (p.fast != 0u));
-            power = _e51;
+            float _e49 = spotlight_pow_one_minus(u, p.tightness, (p.fast != 0u));
+            power = _e49;
         } else {
             if ((p.power == 3u)) {
-                float _e59 = spotlight_pow_one_minus_near(u, p.tightness, (p.fast != 0u));
-                power = _e59;
+                float _e57 = spotlight_pow_one_minus_near(u, p.tightness, (p.fast != 0u));
+                power = _e57;
             }
         }
     }
-    float _e60 = power;
-    float _e61 = band;
-    return (_e60 * _e61);
+    float _e58 = power;
+    float _e59 = band;
+    return (_e58 * _e59);
 }
 
 float spotlight_exp2_split(float hi, float lo, bool fast_5) {
@@ -339,96 +312,89 @@ float spotlight_exp2_split(float hi, float lo, bool fast_5) {
 
 float spotlight_fade_power(SpotlightFade f, float y_1, float extra) {
     vec2 _e6 = spotlight_log2_parts(y_1, (f.fast != 0u));
-    float e_2 = (_e6.x + extra);
-    float lo_1 = ((f.power_lo * e_2) + (f.power * _e6.y));
-    float _e20 = spotlight_exp2_split((f.power_hi * e_2), lo_1, (f.fast != 0u));
+    float e_1 = (_e6.x + extra);
+    float lo_1 = ((f.power_lo * e_1) + (f.power * _e6.y));
+    float _e20 = spotlight_exp2_split((f.power_hi * e_1), lo_1, (f.fast != 0u));
     return _e20;
 }
 
-float spotlight_apply_fade(SpotlightFade f_1, float value, float dist, float shift_1) {
+float spotlight_apply_fade(SpotlightFade f_1, float value, float dist, float shift) {
     if ((f_1.kind == 1u)) {
         float y_3 = max((dist / f_1.d0_significand), SPOTLIGHT_MIN_NORMAL);
-        float _e13 = spotlight_fade_power(f_1, y_3, (shift_1 + f_1.exponent_offset));
+        float _e13 = spotlight_fade_power(f_1, y_3, (shift + f_1.exponent_offset));
         return ((value + value) / (1.0 + _e13));
     } else {
         if ((f_1.kind == 2u)) {
-            float _e23 = spotlight_fade_power(f_1, max(dist, SPOTLIGHT_MIN_NORMAL), shift_1);
+            float _e23 = spotlight_fade_power(f_1, max(dist, SPOTLIGHT_MIN_NORMAL), shift);
             return (value * _e23);
         }
     }
     return value;
 }
 
-float spot_intensity(SpotLight light, vec3 point_1) {
-    SpotlightOffset _e3 = spotlight_offset(light.location, point_1);
+float spot_intensity(SpotLight light, vec3 point_2) {
+    SpotlightOffset _e3 = spotlight_offset(light.location, point_2);
+    if (!(_e3.valid)) {
+        return 0.0;
+    }
+    vec3 d_1 = _e3.d;
+    float k = dot(d_1, light.axis);
+    if (!((k > 0.0))) {
+        return 0.0;
+    }
+    float dist2_1 = dot(d_1, d_1);
+    vec3 c = cross(d_1, light.axis);
+    float dist_1 = sqrt(dist2_1);
+    float u_2 = (dot(c, c) / (dist_1 * (dist_1 + k)));
+    float _e23 = spotlight_shade(light.profile, u_2);
+    float _e26 = spotlight_apply_fade(light.fade, _e23, dist_1, _e3.shift);
+    return _e26;
+}
+
+float cylinder_intensity(CylinderLight light_1, vec3 point_3) {
+    float u_1 = 0.0;
+    bool local_2 = false;
+    SpotlightOffset _e3 = spotlight_offset(light_1.location, point_3);
     if (!(_e3.valid)) {
         return 0.0;
     }
     vec3 d_2 = _e3.d;
-    vec3 a_1 = light.axis;
-    float k = (((d_2.x * a_1.x) + (d_2.y * a_1.y)) + (d_2.z * a_1.z));
-    float dist2_1 = (((d_2.x * d_2.x) + (d_2.y * d_2.y)) + (d_2.z * d_2.z));
-    if (!((k > 0.0))) {
-        return 0.0;
-    }
-    float _e35 = spotlight_perpendicular2_(a_1, d_2);
-    if (!((_e35 < (light.lit_sin2_ * dist2_1)))) {
-        return 0.0;
-    }
-    float dist_1 = sqrt(dist2_1);
-    float u_2 = (_e35 / (dist_1 * (dist_1 + k)));
-    float _e46 = spotlight_shade(light.profile, u_2);
-    float _e49 = spotlight_apply_fade(light.fade, _e46, dist_1, _e3.shift);
-    return _e49;
-}
-
-float cylinder_intensity(CylinderLight light_1, vec3 point_2) {
-    float u_1 = 0.0;
-    bool local_1 = false;
-    SpotlightOffset _e3 = spotlight_offset(light_1.location, point_2);
-    if (!(_e3.valid)) {
-        return 0.0;
-    }
-    vec3 d_3 = _e3.d;
-    vec3 a_2 = light_1.axis;
-    float k_1 = (((d_3.x * a_2.x) + (d_3.y * a_2.y)) + (d_3.z * a_2.z));
+    float k_1 = dot(d_2, light_1.axis);
     if (!((k_1 > 0.0))) {
         return 0.0;
     }
-    float _e24 = spotlight_perpendicular2_(a_2, d_3);
-    float rho = sqrt(_e24);
+    vec3 c_1 = cross(d_2, light_1.axis);
+    float rho = sqrt(dot(c_1, c_1));
     if ((_e3.shift == 0.0)) {
-        local_1 = (light_1.inv_falloff > 0.0);
+        local_2 = (light_1.inv_falloff > 0.0);
     } else {
-        local_1 = false;
+        local_2 = false;
     }
-    bool _e36 = local_1;
-    if (_e36) {
+    bool _e28 = local_2;
+    if (_e28) {
         u_1 = (rho * light_1.inv_falloff);
     } else {
-        float e_3 = (_e3.shift - light_1.falloff_exponent);
-        float half_1 = floor((0.5 * e_3));
-        float _e50 = spotlight_pow2i(clamp(half_1, -126.0, 127.0));
-        float _e56 = spotlight_pow2i(clamp((e_3 - half_1), -126.0, 127.0));
-        u_1 = (((rho / light_1.falloff_significand) * _e50) * _e56);
+        float e_2 = (_e3.shift - light_1.falloff_exponent);
+        float half_1 = floor((0.5 * e_2));
+        float _e42 = spotlight_pow2i(clamp(half_1, -126.0, 127.0));
+        float _e48 = spotlight_pow2i(clamp((e_2 - half_1), -126.0, 127.0));
+        u_1 = (((rho / light_1.falloff_significand) * _e42) * _e48);
     }
-    float _e58 = u_1;
-    if (!((_e58 < 1.0))) {
+    float _e50 = u_1;
+    if (!((_e50 < 1.0))) {
         return 0.0;
     }
-    float _e64 = u_1;
-    float _e65 = spotlight_shade(light_1.profile, _e64);
-    float _e68 = spotlight_apply_fade(light_1.fade, _e65, k_1, _e3.shift);
-    return _e68;
+    float _e56 = u_1;
+    float _e57 = spotlight_shade(light_1.profile, _e56);
+    float _e60 = spotlight_apply_fade(light_1.fade, _e57, k_1, _e3.shift);
+    return _e60;
 }
 
-float point_intensity(PointLight light_2, vec3 point_3) {
-    SpotlightOffset _e3 = spotlight_offset(light_2.location, point_3);
+float point_intensity(PointLight light_2, vec3 point_4) {
+    SpotlightOffset _e3 = spotlight_offset(light_2.location, point_4);
     if (!(_e3.valid)) {
         return 0.0;
     }
-    vec3 d_4 = _e3.d;
-    float dist_2 = sqrt((((d_4.x * d_4.x) + (d_4.y * d_4.y)) + (d_4.z * d_4.z)));
-    float _e23 = spotlight_apply_fade(light_2.fade, 1.0, dist_2, _e3.shift);
-    return _e23;
+    float _e12 = spotlight_apply_fade(light_2.fade, 1.0, length(_e3.d), _e3.shift);
+    return _e12;
 }

@@ -19,13 +19,7 @@
 //
 // Names: the structs SpotLight, CylinderLight and PointLight and the functions
 // spot_intensity, cylinder_intensity and point_intensity keep their WGSL
-// names. naga appends `_` to names that end in a digit or that the language
-// reserves: lit_sin2 is lit_sin2_, reserved0 is reserved0_, reserved1 is
-// reserved1_, reserved2 is reserved2_, SPOTLIGHT_MIN_DIST2 is
-// SPOTLIGHT_MIN_DIST2_, SPOTLIGHT_MAX_DIST2 is SPOTLIGHT_MAX_DIST2_,
-// SPOTLIGHT_SQRT_2 is SPOTLIGHT_SQRT_2_, spotlight_max3 is spotlight_max3_,
-// spotlight_perpendicular2 is spotlight_perpendicular2_. (Member names do not
-// change the layout.) Function parameters and locals may be renamed too.
+// names. So does every other name.
 
 struct SpotlightProfile {
     float u_edge;
@@ -51,7 +45,7 @@ struct SpotlightFade {
 
 struct SpotLight {
     float3 location;
-    float lit_sin2_;
+    float lit_sin_squared;
     float3 axis;
     float reserved;
     SpotlightProfile profile;
@@ -64,9 +58,9 @@ struct CylinderLight {
     float3 axis;
     float falloff_exponent;
     float inv_falloff;
-    float reserved0_;
-    float reserved1_;
-    float reserved2_;
+    float reserved_a;
+    float reserved_b;
+    float reserved_c;
     SpotlightProfile profile;
     SpotlightFade fade;
 };
@@ -86,17 +80,17 @@ struct SpotlightOffset {
     int _end_pad_2;
 };
 
+static const float SPOTLIGHT_MIN_DIST_SQ = 7.888609e-31;
+static const float SPOTLIGHT_MAX_DIST_SQ = 1.2676506e30;
 static const float SPOTLIGHT_BIG = 1.2676506e30;
 static const float SPOTLIGHT_BIG_SCALE = 5.421011e-20;
-static const float SPOTLIGHT_MIN_DIST2_ = 7.888609e-31;
-static const float SPOTLIGHT_MAX_DIST2_ = 1.2676506e30;
 static const float SPOTLIGHT_FLUSH_VALUE = 5.421011e-20;
-static const float SPOTLIGHT_SQRT_2_ = 1.4142135;
+static const float SPOTLIGHT_SQRT_TWO = 1.4142135;
 static const float SPOTLIGHT_LOG2_E = 1.442695;
 static const float SPOTLIGHT_FLUSH = -64.0;
 static const float SPOTLIGHT_MIN_NORMAL = 1.1754944e-38;
 
-float spotlight_max3_(float3 v)
+float spotlight_max_component(float3 v)
 {
     return max(v.x, max(v.y, v.z));
 }
@@ -115,109 +109,84 @@ float spotlight_pow2i(float n)
     return asfloat((uint(asint(asuint(naga_f2i32(n)) + asuint(int(127)))) << 23u));
 }
 
-SpotlightOffset spotlight_offset(float3 location, float3 point_)
-{
-    SpotlightOffset result = (SpotlightOffset)0;
-    float3 d = (float3)0;
-    float shift = 0.0;
-    bool local = (bool)0;
+SpotlightOffset ConstructSpotlightOffset(float3 arg0, float arg1, bool arg2) {
+    SpotlightOffset ret = (SpotlightOffset)0;
+    ret.d = arg0;
+    ret.shift = arg1;
+    ret.valid = arg2;
+    return ret;
+}
 
-    result.valid = false;
-    result.shift = 0.0;
-    result.d = (0.0).xxx;
+SpotlightOffset spotlight_rescaled_offset(float3 location, float3 point_)
+{
+    SpotlightOffset result = ConstructSpotlightOffset((0.0).xxx, 0.0, false);
+    float3 d = (float3)0;
+
     uint3 bits = (asuint(point_) & (2139095040u).xxx);
     if (any((bits == (2139095040u).xxx))) {
-        SpotlightOffset _e18 = result;
-        const SpotlightOffset spotlightoffset = _e18;
+        SpotlightOffset _e16 = result;
+        const SpotlightOffset spotlightoffset = _e16;
         return spotlightoffset;
     }
-    const float _e20 = spotlight_max3_(abs(point_));
-    const float _e22 = spotlight_max3_(abs(location));
-    float largest = max(_e20, _e22);
-    if ((largest >= SPOTLIGHT_BIG)) {
+    d = (point_ - location);
+    const float _e20 = spotlight_max_component(abs(point_));
+    const float _e22 = spotlight_max_component(abs(location));
+    if ((max(_e20, _e22) >= SPOTLIGHT_BIG)) {
         d = ((point_ * SPOTLIGHT_BIG_SCALE) - (location * SPOTLIGHT_BIG_SCALE));
-        shift = 64.0;
-    } else {
-        d = (point_ - location);
+        result.shift = 64.0;
     }
-    float _e37 = d.x;
-    float _e39 = d.x;
-    float _e42 = d.y;
-    float _e44 = d.y;
-    float _e48 = d.z;
-    float _e50 = d.z;
-    float dist2_ = (((_e37 * _e39) + (_e42 * _e44)) + (_e48 * _e50));
-    if ((dist2_ >= SPOTLIGHT_MIN_DIST2_)) {
-        local = (dist2_ <= SPOTLIGHT_MAX_DIST2_);
-    } else {
-        local = false;
+    float3 _e33 = d;
+    const float _e35 = spotlight_max_component(abs(_e33));
+    if (!((_e35 > 0.0))) {
+        SpotlightOffset _e39 = result;
+        const SpotlightOffset spotlightoffset_1 = _e39;
+        return spotlightoffset_1;
     }
-    bool _e60 = local;
-    if (!(_e60)) {
-        float3 _e62 = d;
-        const float _e64 = spotlight_max3_(abs(_e62));
-        if (!((_e64 > 0.0))) {
-            SpotlightOffset _e68 = result;
-            const SpotlightOffset spotlightoffset_1 = _e68;
-            return spotlightoffset_1;
-        }
-        const float _e69 = spotlight_exponent(_e64);
-        float half_ = floor((0.5 * _e69));
-        float3 _e73 = d;
-        const float _e75 = spotlight_pow2i(-(half_));
-        const float _e78 = spotlight_pow2i((half_ - _e69));
-        d = ((_e73 * _e75) * _e78);
-        float _e80 = shift;
-        shift = (_e80 + _e69);
-    }
-    float3 _e83 = d;
-    result.d = _e83;
-    float _e85 = shift;
-    result.shift = _e85;
+    const float _e40 = spotlight_exponent(_e35);
+    float half_ = floor((0.5 * _e40));
+    float3 _e45 = d;
+    const float _e47 = spotlight_pow2i(-(half_));
+    const float _e50 = spotlight_pow2i((half_ - _e40));
+    result.d = ((_e45 * _e47) * _e50);
+    float _e54 = result.shift;
+    result.shift = (_e54 + _e40);
     result.valid = true;
-    SpotlightOffset _e88 = result;
-    const SpotlightOffset spotlightoffset_2 = _e88;
+    SpotlightOffset _e58 = result;
+    const SpotlightOffset spotlightoffset_2 = _e58;
     return spotlightoffset_2;
 }
 
-float spotlight_perpendicular2_(float3 a, float3 d_1)
+SpotlightOffset spotlight_offset(float3 location_1, float3 point_1)
 {
-    float cx = ((d_1.y * a.z) - (d_1.z * a.y));
-    float cy = ((d_1.z * a.x) - (d_1.x * a.z));
-    float cz = ((d_1.x * a.y) - (d_1.y * a.x));
-    return (((cx * cx) + (cy * cy)) + (cz * cz));
+    SpotlightOffset result_1 = (SpotlightOffset)0;
+    bool local = (bool)0;
+
+    result_1 = ConstructSpotlightOffset((point_1 - location_1), 0.0, true);
+    float3 _e8 = result_1.d;
+    float3 _e10 = result_1.d;
+    float dist2_ = dot(_e8, _e10);
+    if ((dist2_ >= SPOTLIGHT_MIN_DIST_SQ)) {
+        local = (dist2_ <= SPOTLIGHT_MAX_DIST_SQ);
+    } else {
+        local = false;
+    }
+    bool _e19 = local;
+    if (!(_e19)) {
+        const SpotlightOffset _e21 = spotlight_rescaled_offset(location_1, point_1);
+        result_1 = _e21;
+    }
+    SpotlightOffset _e22 = result_1;
+    const SpotlightOffset spotlightoffset_3 = _e22;
+    return spotlightoffset_3;
 }
 
 float spotlight_powi(float x_1, uint n_1)
 {
-    float base = (float)0;
-    float acc = 1.0;
-    uint e = (uint)0;
-
-    base = x_1;
-    e = n_1;
-    uint2 loop_bound = uint2(4294967295u, 4294967295u);
-    while(true) {
-        if (all(loop_bound == uint2(0u, 0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        uint _e6 = e;
-        if (((_e6 & 1u) == 1u)) {
-            float _e11 = acc;
-            float _e12 = base;
-            acc = (_e11 * _e12);
-        }
-        uint _e14 = e;
-        e = (_e14 >> 1u);
-        uint _e17 = e;
-        if ((_e17 == 0u)) {
-            break;
-        }
-        float _e20 = base;
-        float _e21 = base;
-        base = (_e20 * _e21);
-    }
-    float _e23 = acc;
-    return _e23;
+    float x2_ = (x_1 * x_1);
+    float x4_ = (x2_ * x2_);
+    float x8_ = (x4_ * x4_);
+    float low = ((((n_1 & 1u) != 0u) ? x_1 : 1.0) * (((n_1 & 2u) != 0u) ? x2_ : 1.0));
+    return ((low * (((n_1 & 4u) != 0u) ? x4_ : 1.0)) * (((n_1 & 8u) != 0u) ? x8_ : 1.0));
 }
 
 float spotlight_significand(float x_2)
@@ -238,19 +207,19 @@ float spotlight_poly_log2_atanh_precise(float z_1)
 float2 spotlight_log2_parts(float y, bool fast)
 {
     float m = (float)0;
-    float e_1 = (float)0;
+    float e = (float)0;
     float g = (float)0;
 
     const float _e2 = spotlight_significand(y);
     m = _e2;
     const float _e4 = spotlight_exponent(y);
-    e_1 = _e4;
+    e = _e4;
     float _e6 = m;
-    if ((_e6 >= SPOTLIGHT_SQRT_2_)) {
+    if ((_e6 >= SPOTLIGHT_SQRT_TWO)) {
         float _e9 = m;
         m = (_e9 * 0.5);
-        float _e12 = e_1;
-        e_1 = (_e12 + 1.0);
+        float _e12 = e;
+        e = (_e12 + 1.0);
     }
     float _e15 = m;
     float _e18 = m;
@@ -262,7 +231,7 @@ float2 spotlight_log2_parts(float y, bool fast)
         const float _e26 = spotlight_poly_log2_atanh_precise((s * s));
         g = _e26;
     }
-    float _e27 = e_1;
+    float _e27 = e;
     float _e28 = g;
     return float2(_e27, (s * _e28));
 }
@@ -289,24 +258,35 @@ float spotlight_exp2_reduced(float r_2, bool fast_1)
 
 float spotlight_exp2_nonpositive(float z_2, bool fast_2)
 {
-    if (!((z_2 >= SPOTLIGHT_FLUSH))) {
-        return 0.0;
-    }
-    float n_2 = round(z_2);
-    const float _e8 = spotlight_exp2_reduced((z_2 - n_2), fast_2);
-    const float _e9 = spotlight_pow2i(n_2);
-    return (_e8 * _e9);
+    float zc = max(z_2, SPOTLIGHT_FLUSH);
+    float n_2 = round(zc);
+    const float _e6 = spotlight_exp2_reduced((zc - n_2), fast_2);
+    const float _e7 = spotlight_pow2i(n_2);
+    float value_1 = (_e6 * _e7);
+    return ((z_2 >= SPOTLIGHT_FLUSH) ? value_1 : 0.0);
 }
 
 float spotlight_pow_one_minus(float v_1, float t, bool fast_3)
 {
+    float log2_y = (float)0;
+    bool local_1 = (bool)0;
+
     float y_2 = max((1.0 - v_1), SPOTLIGHT_FLUSH_VALUE);
-    float lost = ((1.0 - y_2) - v_1);
-    float correction = (lost * (2.0 - y_2));
-    const float2 _e13 = spotlight_log2_parts(y_2, fast_3);
-    float log2_y = ((correction * SPOTLIGHT_LOG2_E) + (_e13.x + _e13.y));
-    const float _e21 = spotlight_exp2_nonpositive((t * log2_y), fast_3);
-    return _e21;
+    const float2 _e7 = spotlight_log2_parts(y_2, fast_3);
+    log2_y = (_e7.x + _e7.y);
+    if (!(!(fast_3))) {
+        local_1 = (t > 1024.0);
+    } else {
+        local_1 = true;
+    }
+    bool _e19 = local_1;
+    if (_e19) {
+        float _e25 = log2_y;
+        log2_y = ((((1.0 - y_2) - v_1) * SPOTLIGHT_LOG2_E) + _e25);
+    }
+    float _e27 = log2_y;
+    const float _e29 = spotlight_exp2_nonpositive((t * _e27), fast_3);
+    return _e29;
 }
 
 float spotlight_poly_log2_direct_fast(float v_2)
@@ -354,18 +334,18 @@ float spotlight_shade(SpotlightProfile p, float u)
         power = ((u <= p.int_u_max) ? _e37 : 0.0);
     } else {
         if ((p.power == 2u)) {
-            const float _e51 = spotlight_pow_one_minus(min(u, 1.0), p.tightness, (p.fast != 0u));
-            power = _e51;
+            const float _e49 = spotlight_pow_one_minus(u, p.tightness, (p.fast != 0u));
+            power = _e49;
         } else {
             if ((p.power == 3u)) {
-                const float _e59 = spotlight_pow_one_minus_near(u, p.tightness, (p.fast != 0u));
-                power = _e59;
+                const float _e57 = spotlight_pow_one_minus_near(u, p.tightness, (p.fast != 0u));
+                power = _e57;
             }
         }
     }
-    float _e60 = power;
-    float _e61 = band;
-    return (_e60 * _e61);
+    float _e58 = power;
+    float _e59 = band;
+    return (_e58 * _e59);
 }
 
 float spotlight_exp2_split(float hi, float lo, bool fast_5)
@@ -381,101 +361,94 @@ float spotlight_exp2_split(float hi, float lo, bool fast_5)
 float spotlight_fade_power(SpotlightFade f, float y_1, float extra)
 {
     const float2 _e6 = spotlight_log2_parts(y_1, (f.fast != 0u));
-    float e_2 = (_e6.x + extra);
-    float lo_1 = ((f.power_lo * e_2) + (f.power * _e6.y));
-    const float _e20 = spotlight_exp2_split((f.power_hi * e_2), lo_1, (f.fast != 0u));
+    float e_1 = (_e6.x + extra);
+    float lo_1 = ((f.power_lo * e_1) + (f.power * _e6.y));
+    const float _e20 = spotlight_exp2_split((f.power_hi * e_1), lo_1, (f.fast != 0u));
     return _e20;
 }
 
-float spotlight_apply_fade(SpotlightFade f_1, float value, float dist, float shift_1)
+float spotlight_apply_fade(SpotlightFade f_1, float value, float dist, float shift)
 {
     if ((f_1.kind == 1u)) {
         float y_3 = max((dist / f_1.d0_significand), SPOTLIGHT_MIN_NORMAL);
-        const float _e13 = spotlight_fade_power(f_1, y_3, (shift_1 + f_1.exponent_offset));
+        const float _e13 = spotlight_fade_power(f_1, y_3, (shift + f_1.exponent_offset));
         return ((value + value) / (1.0 + _e13));
     } else {
         if ((f_1.kind == 2u)) {
-            const float _e23 = spotlight_fade_power(f_1, max(dist, SPOTLIGHT_MIN_NORMAL), shift_1);
+            const float _e23 = spotlight_fade_power(f_1, max(dist, SPOTLIGHT_MIN_NORMAL), shift);
             return (value * _e23);
         }
     }
     return value;
 }
 
-float spot_intensity(SpotLight light, float3 point_1)
+float spot_intensity(SpotLight light, float3 point_2)
 {
-    const SpotlightOffset _e3 = spotlight_offset(light.location, point_1);
+    const SpotlightOffset _e3 = spotlight_offset(light.location, point_2);
+    if (!(_e3.valid)) {
+        return 0.0;
+    }
+    float3 d_1 = _e3.d;
+    float k = dot(d_1, light.axis);
+    if (!((k > 0.0))) {
+        return 0.0;
+    }
+    float dist2_1 = dot(d_1, d_1);
+    float3 c = cross(d_1, light.axis);
+    float dist_1 = sqrt(dist2_1);
+    float u_2 = (dot(c, c) / (dist_1 * (dist_1 + k)));
+    const float _e23 = spotlight_shade(light.profile, u_2);
+    const float _e26 = spotlight_apply_fade(light.fade, _e23, dist_1, _e3.shift);
+    return _e26;
+}
+
+float cylinder_intensity(CylinderLight light_1, float3 point_3)
+{
+    float u_1 = (float)0;
+    bool local_2 = (bool)0;
+
+    const SpotlightOffset _e3 = spotlight_offset(light_1.location, point_3);
     if (!(_e3.valid)) {
         return 0.0;
     }
     float3 d_2 = _e3.d;
-    float3 a_1 = light.axis;
-    float k = (((d_2.x * a_1.x) + (d_2.y * a_1.y)) + (d_2.z * a_1.z));
-    float dist2_1 = (((d_2.x * d_2.x) + (d_2.y * d_2.y)) + (d_2.z * d_2.z));
-    if (!((k > 0.0))) {
-        return 0.0;
-    }
-    const float _e35 = spotlight_perpendicular2_(a_1, d_2);
-    if (!((_e35 < (light.lit_sin2_ * dist2_1)))) {
-        return 0.0;
-    }
-    float dist_1 = sqrt(dist2_1);
-    float u_2 = (_e35 / (dist_1 * (dist_1 + k)));
-    const float _e46 = spotlight_shade(light.profile, u_2);
-    const float _e49 = spotlight_apply_fade(light.fade, _e46, dist_1, _e3.shift);
-    return _e49;
-}
-
-float cylinder_intensity(CylinderLight light_1, float3 point_2)
-{
-    float u_1 = (float)0;
-    bool local_1 = (bool)0;
-
-    const SpotlightOffset _e3 = spotlight_offset(light_1.location, point_2);
-    if (!(_e3.valid)) {
-        return 0.0;
-    }
-    float3 d_3 = _e3.d;
-    float3 a_2 = light_1.axis;
-    float k_1 = (((d_3.x * a_2.x) + (d_3.y * a_2.y)) + (d_3.z * a_2.z));
+    float k_1 = dot(d_2, light_1.axis);
     if (!((k_1 > 0.0))) {
         return 0.0;
     }
-    const float _e24 = spotlight_perpendicular2_(a_2, d_3);
-    float rho = sqrt(_e24);
+    float3 c_1 = cross(d_2, light_1.axis);
+    float rho = sqrt(dot(c_1, c_1));
     if ((_e3.shift == 0.0)) {
-        local_1 = (light_1.inv_falloff > 0.0);
+        local_2 = (light_1.inv_falloff > 0.0);
     } else {
-        local_1 = false;
+        local_2 = false;
     }
-    bool _e36 = local_1;
-    if (_e36) {
+    bool _e28 = local_2;
+    if (_e28) {
         u_1 = (rho * light_1.inv_falloff);
     } else {
-        float e_3 = (_e3.shift - light_1.falloff_exponent);
-        float half_1 = floor((0.5 * e_3));
-        const float _e50 = spotlight_pow2i(clamp(half_1, -126.0, 127.0));
-        const float _e56 = spotlight_pow2i(clamp((e_3 - half_1), -126.0, 127.0));
-        u_1 = (((rho / light_1.falloff_significand) * _e50) * _e56);
+        float e_2 = (_e3.shift - light_1.falloff_exponent);
+        float half_1 = floor((0.5 * e_2));
+        const float _e42 = spotlight_pow2i(clamp(half_1, -126.0, 127.0));
+        const float _e48 = spotlight_pow2i(clamp((e_2 - half_1), -126.0, 127.0));
+        u_1 = (((rho / light_1.falloff_significand) * _e42) * _e48);
     }
-    float _e58 = u_1;
-    if (!((_e58 < 1.0))) {
+    float _e50 = u_1;
+    if (!((_e50 < 1.0))) {
         return 0.0;
     }
-    float _e64 = u_1;
-    const float _e65 = spotlight_shade(light_1.profile, _e64);
-    const float _e68 = spotlight_apply_fade(light_1.fade, _e65, k_1, _e3.shift);
-    return _e68;
+    float _e56 = u_1;
+    const float _e57 = spotlight_shade(light_1.profile, _e56);
+    const float _e60 = spotlight_apply_fade(light_1.fade, _e57, k_1, _e3.shift);
+    return _e60;
 }
 
-float point_intensity(PointLight light_2, float3 point_3)
+float point_intensity(PointLight light_2, float3 point_4)
 {
-    const SpotlightOffset _e3 = spotlight_offset(light_2.location, point_3);
+    const SpotlightOffset _e3 = spotlight_offset(light_2.location, point_4);
     if (!(_e3.valid)) {
         return 0.0;
     }
-    float3 d_4 = _e3.d;
-    float dist_2 = sqrt((((d_4.x * d_4.x) + (d_4.y * d_4.y)) + (d_4.z * d_4.z)));
-    const float _e23 = spotlight_apply_fade(light_2.fade, 1.0, dist_2, _e3.shift);
-    return _e23;
+    const float _e12 = spotlight_apply_fade(light_2.fade, 1.0, length(_e3.d), _e3.shift);
+    return _e12;
 }
