@@ -104,10 +104,19 @@
 //! and Godot 4 on the same kernels, from each renderer's own parameters,
 //! and fits them to and from POV-Ray's spotlight with a measured error.
 //!
+//! # On the GPU
+//!
+//! [`shader`] holds the same lights as a WGSL module (and its GLSL, HLSL
+//! and MSL translations), with the per-light constants from each light's
+//! `gpu_params()`, and a whole [`LightSet`]'s culling hierarchy as one
+//! storage buffer.
+//!
 //! # Features
 //!
 //! - `std` (default): run-time CPU detection. Without it the crate is
 //!   `no_std` and uses only the instruction sets the compile target enables.
+//! - `rayon`: the parallel calls.
+//! - `bytemuck`: `Pod` and `Zeroable` on [`shader`]'s GPU structs.
 //!
 //! `unsafe` is confined to the per-instruction-set files under `batch/`
 //! (intrinsics, each block with a `SAFETY` comment); everything else is
