@@ -22,12 +22,19 @@
 //! error/tolerance per tier and path; those are the numbers in the docs.
 
 mod common;
+#[path = "common/sweep.rs"]
+mod sweep;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
-use spotlight::glam::{DVec3, Vec3};
-use spotlight::{Accuracy, Attenuation, DSpotLight, Kernel, Real, SpotLight};
+use spotlight::glam::Vec3;
+use spotlight::{Accuracy, Attenuation, Kernel, Real};
+use sweep::{
+    dot, dvec3, normalized, point_at_angle, random_angle, random_light, random_points, sweep_cases,
+    to_f32_exact, vec3, Rng, Spec, CLOSEST_F32, CLOSEST_F64, F32_SWEEP_SEED, F64_SWEEP_SEED,
+    MAX_POINTS_PER_LIGHT, MIN_POINTS_PER_LIGHT, SWEEP_LIGHTS,
+};
 
 /// The f64 light's Fast tier is held to the f32 Precise bound.
 const F64_FAST: Tier = F32_PRECISE;
@@ -36,300 +43,12 @@ const F64_FAST: Tier = F32_PRECISE;
 /// 2^-20".
 const SCALAR_BATCH_AGREEMENT: f64 = 1.0 / (1u64 << 20) as f64;
 
-/// Lights in the main sweeps, and points per light. The point counts vary
-/// per light so that batch lengths are rarely multiples of a vector width.
-const SWEEP_LIGHTS: usize = 6000;
-const MIN_POINTS_PER_LIGHT: usize = 100;
-const MAX_POINTS_PER_LIGHT: usize = 220;
-
 /// How many failing samples a test prints before it gives up listing them.
 const MAX_REPORTED_FAILURES: usize = 12;
 
-// ---------------------------------------------------------------------------
-// A small seeded PRNG (SplitMix64), so every run draws the same samples.
-
-struct Rng(u64);
-
-impl Rng {
-    fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1), 53 random bits.
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Log-uniform in [lo, hi], both positive.
-    fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-
-    fn sign(&mut self) -> f64 {
-        if self.chance(0.5) {
-            1.0
-        } else {
-            -1.0
-        }
-    }
-
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[self.below(items.len())]
-    }
-
-    /// A uniformly distributed unit vector.
-    fn unit_vector(&mut self) -> [f64; 3] {
-        loop {
-            let v = [
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            ];
-            let n2 = dot(v, v);
-            if n2 > 1e-4 && n2 <= 1.0 {
-                return v.map(|c| c / n2.sqrt());
-            }
-        }
-    }
-}
-
-// ---------------------------------------------------------------------------
-// Small f64 vector helpers.
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn normalized(v: [f64; 3]) -> [f64; 3] {
-    let n = dot(v, v).sqrt();
-    v.map(|c| c / n)
-}
-
-fn to_f32_exact(v: [f64; 3]) -> [f64; 3] {
-    v.map(|c| f64::from(c as f32))
-}
-
-fn vec3(v: [f64; 3]) -> Vec3 {
-    Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
-}
-
-fn dvec3(v: [f64; 3]) -> DVec3 {
-    DVec3::from_array(v)
-}
-
-// ---------------------------------------------------------------------------
-// Lights and points.
-
-/// A light's parameters. For the `f32` tests every number is exactly
-/// representable in `f32`, so the reference sees exactly what the light
-/// sees.
-#[derive(Clone, Copy, Debug)]
-struct Spec {
-    location: [f64; 3],
-    point_at: [f64; 3],
-    radius: f64,
-    falloff: f64,
-    tightness: f64,
-}
-
-impl Spec {
-    fn reference(&self) -> RefSpot {
-        RefSpot::new(
-            self.location,
-            self.point_at,
-            self.radius,
-            self.falloff,
-            self.tightness,
-        )
-    }
-
-    fn with_tightness(self, tightness: f64) -> Spec {
-        Spec { tightness, ..self }
-    }
-
-    fn light32(&self, accuracy: Accuracy, kernel: Option<Kernel>) -> SpotLight {
-        let mut b = SpotLight::builder(vec3(self.location), vec3(self.point_at))
-            .radius(self.radius as f32)
-            .falloff(self.falloff as f32)
-            .tightness(self.tightness as f32)
-            .accuracy(accuracy);
-        if let Some(k) = kernel {
-            b = b.kernel(k);
-        }
-        b.build().expect("valid light")
-    }
-
-    fn light64(&self, accuracy: Accuracy, kernel: Option<Kernel>) -> DSpotLight {
-        let mut b = DSpotLight::builder(dvec3(self.location), dvec3(self.point_at))
-            .radius(self.radius)
-            .falloff(self.falloff)
-            .tightness(self.tightness)
-            .accuracy(accuracy);
-        if let Some(k) = kernel {
-            b = b.kernel(k);
-        }
-        b.build().expect("valid light")
-    }
-
-    /// The angles (radians) where the attenuation has a corner or a jump:
-    /// the radius cone, the falloff cone (if there is a band), and 90°.
-    fn edges(&self) -> Vec<f64> {
-        let r = self.radius.abs().to_radians();
-        let f = self.falloff.abs().to_radians();
-        let mut e = vec![FRAC_PI_2];
-        if r < FRAC_PI_2 {
-            e.push(r);
-            if f > r && f < FRAC_PI_2 {
-                e.push(f);
-            }
-        }
-        e
-    }
-
-    /// The widest angle that can be lit (radians).
-    fn lit_extent(&self) -> f64 {
-        let r = self.radius.abs().to_radians();
-        let f = self.falloff.abs().to_radians();
-        if r >= FRAC_PI_2 {
-            FRAC_PI_2
-        } else {
-            r.max(f).min(FRAC_PI_2)
-        }
-    }
-}
-
-/// A random light over issue 3's domain; `f32` makes every number exact in
-/// `f32`.
-fn random_light(rng: &mut Rng, f32_inputs: bool) -> Spec {
-    let round = |x: f64| if f32_inputs { f64::from(x as f32) } else { x };
-    let location = [0, 1, 2].map(|_| round(rng.uniform(-100.0, 100.0)));
-    // Cones pointing anywhere; one in ten along a coordinate axis exactly.
-    let axis = if rng.chance(0.1) {
-        let mut a = [0.0; 3];
-        a[rng.below(3)] = rng.sign();
-        a
-    } else {
-        rng.unit_vector()
-    };
-    let reach = rng.log_uniform(0.01, 100.0);
-    let point_at = [0, 1, 2].map(|i| round(location[i] + reach * axis[i]));
-    let radius = round(rng.log_uniform(0.001, 80.0));
-    let falloff = round(match rng.below(20) {
-        // Hard edge at the radius: falloff equal to it, or below it.
-        0 | 1 => radius,
-        2 | 3 => radius * rng.unit(),
-        // The widest bands.
-        4 => 89.0,
-        // A band of any width from very steep to very wide.
-        _ => {
-            let widest = 89.0 - radius;
-            let narrowest = (radius * 1e-5).max(1e-6).min(widest);
-            radius + rng.log_uniform(narrowest, widest)
-        }
-    });
-    let tightness = round(match rng.below(20) {
-        0..=2 => 0.0,
-        3..=8 => rng.pick(&[0.5, 1.0, 2.0, 3.0, 7.3, 10.0, 33.0, 50.0, 64.0, 65.0, 100.0]),
-        9..=13 => rng.below(101) as f64,
-        _ => rng.uniform(0.0, 100.0),
-    });
-    Spec {
-        location,
-        point_at,
-        radius,
-        falloff,
-        tightness,
-    }
-}
-
-/// An angle from the axis (radians) for a sample: most fall inside the
-/// cone or close to one of its edges, down to `closest` relative.
-fn random_angle(rng: &mut Rng, spec: &Spec, closest: f64) -> f64 {
-    let extent = spec.lit_extent();
-    let theta = match rng.below(10) {
-        // Anywhere in the lit cone, and a little beyond.
-        0..=2 => rng.uniform(0.0, (extent * 1.3).min(PI)),
-        // Close to an edge, on either side, at any relative distance.
-        3..=6 => {
-            let edge = rng.pick(&spec.edges());
-            edge * (1.0 + rng.sign() * rng.log_uniform(closest, 0.1))
-        }
-        // Close to the axis.
-        7 => rng.log_uniform(1e-9, extent.min(1e-2)),
-        // Anywhere, lit, dark or behind the light.
-        _ => rng.uniform(0.0, PI),
-    };
-    theta.clamp(0.0, PI)
-}
-
-/// A point at angle `theta` from the reference's axis, at a random azimuth
-/// and a distance of 0.1 to 1000 from the light.
-fn point_at_angle(rng: &mut Rng, reference: &RefSpot, theta: f64) -> [f64; 3] {
-    let a = reference.axis;
-    // Any vector not parallel to the axis gives a perpendicular basis.
-    let helper = if a[0].abs() < 0.6 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = normalized(cross(a, helper));
-    let e2 = cross(a, e1);
-    let phi = rng.uniform(0.0, 2.0 * PI);
-    let (s, c) = theta.sin_cos();
-    let dir = [0, 1, 2].map(|i| a[i] * c + (e1[i] * phi.cos() + e2[i] * phi.sin()) * s);
-    let dist = rng.log_uniform(0.1, 1000.0);
-    [0, 1, 2].map(|i| reference.location[i] + dist * dir[i])
-}
-
-/// How close to an edge (relative angle) samples are placed: about the
-/// resolution of each float type's inputs, and a little below.
-const CLOSEST_F32: f64 = 1e-9;
-const CLOSEST_F64: f64 = 1e-17;
-
-/// `n` random points for a light, rounded to `f32` if asked.
-fn random_points(rng: &mut Rng, spec: &Spec, n: usize, f32_inputs: bool) -> Vec<[f64; 3]> {
-    let reference = spec.reference();
-    let closest = if f32_inputs { CLOSEST_F32 } else { CLOSEST_F64 };
-    (0..n)
-        .map(|_| {
-            let theta = random_angle(rng, spec, closest);
-            let p = point_at_angle(rng, &reference, theta);
-            if f32_inputs {
-                to_f32_exact(p)
-            } else {
-                p
-            }
-        })
-        .collect()
-}
+// The lights and points (the seeded PRNG, the light parameters, the random
+// lights, angles and points, and the sweep's sizes and seeds) are in
+// `tests/common/sweep.rs`, shared with the GPU tests.
 
 // ---------------------------------------------------------------------------
 // Bookkeeping: worst error/tolerance per path, and the failing samples.
@@ -593,21 +312,8 @@ fn check_light64(spec: &Spec, points: &[[f64; 3]], report: &mut Report, prefix: 
 }
 
 // ---------------------------------------------------------------------------
-// The sweeps.
-
-/// A light and its points, as drawn by the sweeps.
-fn sweep_cases(seed: u64, f32_inputs: bool) -> impl Iterator<Item = (Spec, Vec<[f64; 3]>)> {
-    let mut rng = Rng::new(seed);
-    (0..SWEEP_LIGHTS).map(move |_| {
-        let spec = random_light(&mut rng, f32_inputs);
-        let n = MIN_POINTS_PER_LIGHT + rng.below(MAX_POINTS_PER_LIGHT - MIN_POINTS_PER_LIGHT);
-        let points = random_points(&mut rng, &spec, n, f32_inputs);
-        (spec, points)
-    })
-}
-
-const F32_SWEEP_SEED: u64 = 0x5EED_0001;
-const F64_SWEEP_SEED: u64 = 0x5EED_0002;
+// The sweeps: the lights and points of `sweep::sweep_cases` (shared with
+// the GPU tests of `tests/gpu.rs`, which draw the same ones).
 
 #[test]
 fn f32_lights_meet_both_tiers_on_random_lights_and_points() {

@@ -20,643 +20,31 @@
 //! `--nocapture` to see the worst error/tolerance ratio per tier and light.
 
 mod common;
+#[path = "common/fade.rs"]
+mod fade;
+#[path = "common/sweep.rs"]
+mod sweep;
 
-use std::f64::consts::PI;
-
-use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use fade::{
+    perpendicular, scaled_scene_cases, sub, sweep_cases, unit, Axis, Light32, Shape, Spec,
+    F32_FAST_SEED, F32_PRECISE_SEED, INVERSE_POWER_CAP, SCALED_F32_EXPONENTS, SCALED_F64_EXPONENTS,
+};
 use proptest::prelude::*;
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{
-    Accuracy, Attenuation, CylinderLight, DCylinderLight, DPointLight, DSpotLight, Error, FadeRule,
-    Kernel, PointLight, SpotLight,
+    Accuracy, CylinderLight, DCylinderLight, DPointLight, DSpotLight, Error, FadeRule, Kernel,
+    PointLight, SpotLight,
 };
 
 /// The `f64` fast tier's bound is the `f32` precise one.
 const F64_FAST: Tier = F32_PRECISE;
 
-/// The cap of the inverse-power fade, documented by the lights: `D^(−n)` is
-/// clamped to `[2^-64, 2^64]`.
-const INVERSE_POWER_CAP: f64 = 18_446_744_073_709_551_616.0; // 2^64
-
-/// POV-Ray's threshold for the classic fade (SEMANTICS.md).
-const POVRAY_FADE_EPSILON: f64 = 1e-10;
-
-// --- the independent reference -------------------------------------------------
-
-/// POV-Ray's fade, as SEMANTICS.md states it.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum RefFade {
-    None,
-    /// `2 / (1 + (D / d0)^n)`.
-    Classic {
-        d0: f64,
-        n: f64,
-    },
-    /// `D^(−n)`, POV-Ray 3.8's rule for fade_distance 0, with the crate's
-    /// documented clamp.
-    Inverse {
-        n: f64,
-    },
-}
-
-impl RefFade {
-    fn new(d0: f64, n: f64, rule: FadeRule) -> Self {
-        if n > 0.0 && d0 > POVRAY_FADE_EPSILON {
-            RefFade::Classic { d0, n }
-        } else if n > 0.0 && d0 == 0.0 && rule == FadeRule::PovRay38 {
-            RefFade::Inverse { n }
-        } else {
-            RefFade::None
-        }
-    }
-
-    /// The factor at distance `d > 0`.
-    fn factor(self, d: f64) -> f64 {
-        match self {
-            RefFade::None => 1.0,
-            RefFade::Classic { d0, n } => 2.0 / (1.0 + (d / d0).powf(n)),
-            RefFade::Inverse { n } => d.powf(-n).clamp(1.0 / INVERSE_POWER_CAP, INVERSE_POWER_CAP),
-        }
-    }
-
-    /// The largest factor the light can reach (its output bound).
-    fn bound(self) -> f64 {
-        match self {
-            RefFade::None => 1.0,
-            RefFade::Classic { .. } => 2.0,
-            RefFade::Inverse { .. } => INVERSE_POWER_CAP,
-        }
-    }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-/// |v|, without overflow or underflow for any finite v.
-fn norm(v: [f64; 3]) -> f64 {
-    let s = v.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-    if s == 0.0 {
-        return 0.0;
-    }
-    let u = v.map(|c| c / s);
-    s * dot(u, u).sqrt()
-}
-
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let n = norm(v);
-    v.map(|c| c / n)
-}
-
-/// The cubic p²(3 − 2p), p clamped to [0, 1].
-fn smoothstep_unit(p: f64) -> f64 {
-    let p = p.clamp(0.0, 1.0);
-    p * p * (3.0 - 2.0 * p)
-}
-
-/// A cylinder light, from SEMANTICS.md.
-#[derive(Clone, Copy, Debug)]
-struct RefCylinder {
-    location: [f64; 3],
-    axis: [f64; 3],
-    radius: f64,
-    falloff: f64,
-    tightness: f64,
-    fade: RefFade,
-}
-
-/// Where a point is relative to a light.
-#[derive(Clone, Copy, Debug)]
-struct Geometry {
-    /// Distance along the axis.
-    k: f64,
-    /// ρ / falloff.
-    w: f64,
-    /// |d|.
-    dist: f64,
-}
-
-impl RefCylinder {
-    fn geometry(&self, x: [f64; 3]) -> Geometry {
-        let d = sub(x, self.location);
-        // Scaled first so that huge and tiny offsets neither overflow nor
-        // lose bits.
-        let s = d.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
-        let du = d.map(|c| c / s);
-        let k = s * dot(du, self.axis);
-        let rho = s * norm(cross(du, self.axis));
-        Geometry {
-            k,
-            w: rho / self.falloff,
-            dist: norm(d),
-        }
-    }
-
-    /// `q^t · S'(q)` with `q = 1 − w`, 0 from `w = 1` on.
-    fn profile(&self, w: f64) -> f64 {
-        if w >= 1.0 {
-            return 0.0;
-        }
-        let mut a = if self.tightness == 0.0 {
-            1.0
-        } else {
-            // (1 − w)^t via ln_1p: exact to f64 rounding near the axis.
-            (self.tightness * (-w).ln_1p()).exp()
-        };
-        let w_radius = self.radius / self.falloff;
-        if self.radius > 0.0 && w > w_radius {
-            a *= smoothstep_unit((1.0 - w) / (1.0 - w_radius));
-        }
-        a
-    }
-
-    /// The attenuation at (w, k), fade included.
-    fn value(&self, w: f64, k: f64) -> f64 {
-        if k <= 0.0 {
-            return 0.0;
-        }
-        let a = self.profile(w.max(0.0));
-        if a > 0.0 {
-            a * self.fade.factor(k)
-        } else {
-            0.0
-        }
-    }
-
-    fn at(&self, x: [f64; 3]) -> f64 {
-        if x == self.location {
-            return 0.0;
-        }
-        let g = self.geometry(x);
-        self.value(g.w, g.k)
-    }
-
-    fn tolerance(&self, x: [f64; 3], tier: &Tier) -> f64 {
-        let g = self.geometry(x);
-        let exact = self.value(g.w, g.k);
-        let dw = g.w * tier.angle_rel + g.dist / self.falloff * tier.angle_abs;
-        let dk = g.k.abs() * tier.angle_rel + g.dist * tier.angle_abs;
-        // The attenuation falls with w, and with k beyond the cut at 0.
-        let highest = if g.k + dk > 0.0 {
-            self.value((g.w - dw).max(0.0), (g.k - dk).max(f64::MIN_POSITIVE))
-        } else {
-            0.0
-        };
-        let lowest = if g.k - dk > 0.0 {
-            self.value(g.w + dw, g.k + dk)
-        } else {
-            0.0
-        };
-        let factor = if g.k > 0.0 {
-            self.fade.factor(g.k)
-        } else {
-            1.0
-        };
-        tier.abs * factor.max(1.0) + (highest - exact).max(exact - lowest)
-    }
-}
-
-/// A spotlight with fade: the common spot reference for the cone, the fade
-/// at |d|.
-#[derive(Clone, Copy, Debug)]
-struct RefFadedSpot {
-    spot: RefSpot,
-    fade: RefFade,
-}
-
-impl RefFadedSpot {
-    fn value(&self, theta: f64, dist: f64) -> f64 {
-        let a = self.spot.at_angle(theta);
-        if a > 0.0 {
-            a * self.fade.factor(dist)
-        } else {
-            0.0
-        }
-    }
-
-    fn at(&self, x: [f64; 3]) -> f64 {
-        if x == self.spot.location {
-            return 0.0;
-        }
-        self.value(self.spot.angle(x), norm(sub(x, self.spot.location)))
-    }
-
-    fn tolerance(&self, x: [f64; 3], tier: &Tier) -> f64 {
-        let (theta, dist) = (self.spot.angle(x), norm(sub(x, self.spot.location)));
-        let exact = self.value(theta, dist);
-        let dt = theta * tier.angle_rel + tier.angle_abs;
-        let dd = dist * (tier.angle_rel + tier.angle_abs);
-        let highest = self.value((theta - dt).max(0.0), (dist - dd).max(f64::MIN_POSITIVE));
-        let lowest = self.value((theta + dt).min(PI), dist + dd);
-        tier.abs * self.fade.factor(dist).max(1.0) + (highest - exact).max(exact - lowest)
-    }
-}
-
-/// A point light: the fade at |d|.
-#[derive(Clone, Copy, Debug)]
-struct RefPoint {
-    location: [f64; 3],
-    fade: RefFade,
-}
-
-impl RefPoint {
-    fn at(&self, x: [f64; 3]) -> f64 {
-        if x == self.location {
-            return 0.0;
-        }
-        self.fade.factor(norm(sub(x, self.location)))
-    }
-
-    fn tolerance(&self, x: [f64; 3], tier: &Tier) -> f64 {
-        let dist = norm(sub(x, self.location));
-        let exact = self.fade.factor(dist);
-        let dd = dist * (tier.angle_rel + tier.angle_abs);
-        let highest = self.fade.factor((dist - dd).max(f64::MIN_POSITIVE));
-        let lowest = self.fade.factor(dist + dd);
-        tier.abs * exact.max(1.0) + (highest - exact).max(exact - lowest)
-    }
-}
-
-/// Any of the three references.
-#[derive(Clone, Copy, Debug)]
-enum Reference {
-    Cylinder(RefCylinder),
-    Spot(RefFadedSpot),
-    Point(RefPoint),
-}
-
-impl Reference {
-    fn at(&self, x: [f64; 3]) -> f64 {
-        match self {
-            Reference::Cylinder(r) => r.at(x),
-            Reference::Spot(r) => r.at(x),
-            Reference::Point(r) => r.at(x),
-        }
-    }
-    fn tolerance(&self, x: [f64; 3], tier: &Tier) -> f64 {
-        match self {
-            Reference::Cylinder(r) => r.tolerance(x, tier),
-            Reference::Spot(r) => r.tolerance(x, tier),
-            Reference::Point(r) => r.tolerance(x, tier),
-        }
-    }
-}
-
-// --- light descriptions, built in either width -----------------------------
-
-/// A spot's (degrees) or cylinder's (scene units) radius and falloff, and
-/// the tightness.
-#[derive(Clone, Copy, Debug)]
-struct Axis {
-    radius: f64,
-    falloff: f64,
-    tightness: f64,
-}
-
-/// What kind of light, with its shape parameters (`f64`, already rounded
-/// to the light's width).
-#[derive(Clone, Copy, Debug)]
-enum Shape {
-    Cylinder(Axis),
-    Spot(Axis),
-    Point,
-}
-
-/// A light: shape, placement, fade, tier.
-#[derive(Clone, Copy, Debug)]
-struct Spec {
-    shape: Shape,
-    location: [f64; 3],
-    point_at: [f64; 3],
-    fade_distance: f64,
-    fade_power: f64,
-    rule: FadeRule,
-    accuracy: Accuracy,
-}
-
-type Light32 = Box<dyn Attenuation<Real = f32, Point = Vec3>>;
-type Light64 = Box<dyn Attenuation<Real = f64, Point = DVec3>>;
-
-/// `builder` with a spot's or cylinder's radius, falloff and tightness.
-macro_rules! shaped {
-    ($builder:expr, $axis:expr, $F:ty) => {
-        $builder
-            .radius($axis.radius as $F)
-            .falloff($axis.falloff as $F)
-            .tightness($axis.tightness as $F)
-    };
-}
-
-/// `builder` with the spec's fade, tier and kernel, built and boxed.
-macro_rules! finish {
-    ($builder:expr, $spec:expr, $kernel:expr, $F:ty) => {
-        $builder
-            .fade($spec.fade_distance as $F, $spec.fade_power as $F)
-            .fade_rule($spec.rule)
-            .accuracy($spec.accuracy)
-            .kernel($kernel)
-            .build()
-            .map(|l| Box::new(l) as _)
-    };
-}
-
-macro_rules! build_light {
-    ($spec:expr, $kernel:expr, $F:ty, $V:ident, $Cyl:ident, $Spot:ident, $Point:ident) => {{
-        let s: &Spec = $spec;
-        let v = |p: [f64; 3]| $V::from_array(p.map(|c| c as $F));
-        let (l, at) = (v(s.location), v(s.point_at));
-        let built: Result<Box<dyn Attenuation<Real = $F, Point = $V>>, Error> = match s.shape {
-            Shape::Cylinder(a) => finish!(shaped!($Cyl::builder(l, at), a, $F), s, $kernel, $F),
-            Shape::Spot(a) => finish!(shaped!($Spot::builder(l, at), a, $F), s, $kernel, $F),
-            Shape::Point => finish!($Point::builder(l), s, $kernel, $F),
-        };
-        built.unwrap_or_else(|e| panic!("{s:?}: {e}"))
-    }};
-}
-
-impl Spec {
-    fn light32(&self, kernel: Kernel) -> Light32 {
-        build_light!(
-            self,
-            kernel,
-            f32,
-            Vec3,
-            CylinderLight,
-            SpotLight,
-            PointLight
-        )
-    }
-
-    fn light64(&self, kernel: Kernel) -> Light64 {
-        build_light!(
-            self,
-            kernel,
-            f64,
-            DVec3,
-            DCylinderLight,
-            DSpotLight,
-            DPointLight
-        )
-    }
-
-    /// The same light with every parameter rounded to f32 (what an f32
-    /// light is given).
-    fn rounded_to_f32(&self) -> Spec {
-        let r = |x: f64| f64::from(x as f32);
-        let round = |a: Axis| Axis {
-            radius: r(a.radius),
-            falloff: r(a.falloff),
-            tightness: r(a.tightness),
-        };
-        let shape = match self.shape {
-            Shape::Cylinder(a) => Shape::Cylinder(round(a)),
-            Shape::Spot(a) => Shape::Spot(round(a)),
-            Shape::Point => Shape::Point,
-        };
-        Spec {
-            shape,
-            location: self.location.map(r),
-            point_at: self.point_at.map(r),
-            fade_distance: r(self.fade_distance),
-            fade_power: r(self.fade_power),
-            ..*self
-        }
-    }
-
-    /// Every length of the light times `scale` (a spot's angles stay).
-    fn scaled(&self, scale: f64) -> Spec {
-        let shape = match self.shape {
-            Shape::Cylinder(a) => Shape::Cylinder(Axis {
-                radius: a.radius * scale,
-                falloff: a.falloff * scale,
-                ..a
-            }),
-            other => other,
-        };
-        Spec {
-            shape,
-            location: self.location.map(|c| c * scale),
-            point_at: self.point_at.map(|c| c * scale),
-            fade_distance: self.fade_distance * scale,
-            ..*self
-        }
-    }
-
-    /// The reference for this spec's (already rounded) parameters.
-    fn reference(&self) -> Reference {
-        let fade = RefFade::new(self.fade_distance, self.fade_power, self.rule);
-        match self.shape {
-            Shape::Cylinder(a) => Reference::Cylinder(RefCylinder {
-                location: self.location,
-                axis: unit(sub(self.point_at, self.location)),
-                radius: a.radius,
-                falloff: a.falloff,
-                tightness: a.tightness,
-                fade,
-            }),
-            Shape::Spot(a) => Reference::Spot(RefFadedSpot {
-                spot: RefSpot::new(
-                    self.location,
-                    self.point_at,
-                    a.radius,
-                    a.falloff,
-                    a.tightness,
-                ),
-                fade,
-            }),
-            Shape::Point => Reference::Point(RefPoint {
-                location: self.location,
-                fade,
-            }),
-        }
-    }
-
-    fn bound(&self) -> f64 {
-        RefFade::new(self.fade_distance, self.fade_power, self.rule).bound()
-    }
-
-    /// "cylinder", "spot+classic fade", ...: how the sweep groups results.
-    fn kind(&self) -> String {
-        let shape = match self.shape {
-            Shape::Cylinder(_) => "cylinder",
-            Shape::Spot(_) => "spot",
-            Shape::Point => "point",
-        };
-        let fade = match RefFade::new(self.fade_distance, self.fade_power, self.rule) {
-            RefFade::None => "",
-            RefFade::Classic { .. } => "+classic fade",
-            RefFade::Inverse { .. } => "+inverse fade",
-        };
-        format!("{shape}{fade}")
-    }
-}
+// The references (`RefCylinder`, `RefFadedSpot`, `RefPoint`, their
+// tolerances), the light descriptions (`Spec`) and the seeded sweep's
+// generators are in `tests/common/fade.rs`, shared with the GPU tests.
 
 // --- the seeded sweep ----------------------------------------------------------
-
-/// SplitMix64: a small, seeded, reproducible generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[(self.next_u64() % items.len() as u64) as usize]
-    }
-    fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-        self.range(lo.ln(), hi.ln()).exp()
-    }
-    fn direction(&mut self) -> [f64; 3] {
-        loop {
-            let v = [0, 1, 2].map(|_| self.range(-1.0, 1.0));
-            let n = norm(v);
-            if n > 0.1 && n <= 1.0 {
-                return v.map(|c| c / n);
-            }
-        }
-    }
-}
-
-/// A unit vector perpendicular to the unit `axis`, at azimuth `phi`.
-fn perpendicular(axis: [f64; 3], phi: f64) -> [f64; 3] {
-    let helper = if axis[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = unit(cross(axis, helper));
-    let e2 = cross(axis, e1);
-    [0, 1, 2].map(|i| e1[i] * phi.cos() + e2[i] * phi.sin())
-}
-
-fn random_fade(rng: &mut Rng) -> (f64, f64) {
-    match rng.next_u64() % 3 {
-        0 => (0.0, 0.0),
-        1 => (rng.log_range(0.1, 100.0), {
-            let any = rng.range(0.05, 4.0);
-            rng.pick(&[0.5, 1.0, 1.5, 2.0, 2.5, any])
-        }),
-        _ => {
-            let any = rng.range(0.05, 3.0);
-            (0.0, rng.pick(&[0.5, 1.0, 2.0, 3.0, any]))
-        }
-    }
-}
-
-fn random_tightness(rng: &mut Rng) -> f64 {
-    let any = rng.range(0.0, 10.0);
-    rng.pick(&[0.0, 0.0, 1.0, 2.0, 3.0, 7.0, 64.0, 50.5, any])
-}
-
-fn random_spec(rng: &mut Rng, accuracy: Accuracy) -> Spec {
-    let location = [0, 1, 2].map(|_| rng.range(-50.0, 50.0));
-    let axis = rng.direction();
-    let reach = rng.log_range(0.1, 100.0);
-    let point_at = [0, 1, 2].map(|i| location[i] + axis[i] * reach);
-    let shape = match rng.next_u64() % 3 {
-        0 | 1 => {
-            let falloff = rng.log_range(0.01, 100.0);
-            let (a, b) = (rng.unit(), rng.unit());
-            // R = 0, R < 0, R == F, R > F, and R < F twice as often.
-            let radius = falloff * rng.pick(&[0.0, -0.3, 1.0, 1.7, a, b]);
-            Shape::Cylinder(Axis {
-                radius,
-                falloff,
-                tightness: random_tightness(rng),
-            })
-        }
-        _ => {
-            let falloff = rng.range(1.0, 80.0);
-            Shape::Spot(Axis {
-                radius: falloff * rng.unit(),
-                falloff,
-                tightness: random_tightness(rng),
-            })
-        }
-    };
-    let (fade_distance, fade_power) = random_fade(rng);
-    Spec {
-        shape,
-        location,
-        point_at,
-        fade_distance,
-        fade_power,
-        rule: FadeRule::PovRay38,
-        accuracy,
-    }
-}
-
-/// Points around `spec`'s light: mostly where the attenuation changes
-/// (bands, edges, the cut at k = 0, near the light), some far away.
-fn random_points(rng: &mut Rng, spec: &Spec, count: usize) -> Vec<[f64; 3]> {
-    let l = spec.location;
-    let axis = unit(sub(spec.point_at, l));
-    (0..count)
-        .map(|_| {
-            let phi = rng.range(0.0, 2.0 * PI);
-            let e = perpendicular(axis, phi);
-            let (k, rho) = match spec.shape {
-                Shape::Cylinder(Axis {
-                    radius, falloff, ..
-                }) => {
-                    let w = match rng.next_u64() % 4 {
-                        0 => rng.range(0.0, 1.2),
-                        1 => (radius.abs() / falloff) * rng.range(0.98, 1.02),
-                        2 => rng.range(0.98, 1.02),
-                        _ => rng.range(0.0, 1.0),
-                    };
-                    let k = match rng.next_u64() % 5 {
-                        0 => falloff * rng.range(-1e-3, 1e-3),
-                        1 => falloff * rng.log_range(1e-3, 1e4),
-                        2 => -falloff * rng.range(0.0, 2.0),
-                        _ => falloff * rng.range(0.0, 30.0),
-                    };
-                    (k, w * falloff)
-                }
-                Shape::Spot(Axis {
-                    radius, falloff, ..
-                }) => {
-                    let theta = match rng.next_u64() % 3 {
-                        0 => radius.to_radians() * rng.range(0.97, 1.03),
-                        1 => falloff.to_radians() * rng.range(0.97, 1.03),
-                        _ => rng.range(0.0, PI),
-                    };
-                    let dist = rng.log_range(1e-2, 1e3);
-                    (dist * theta.cos(), dist * theta.sin())
-                }
-                Shape::Point => (rng.log_range(1e-2, 1e3), 0.0),
-            };
-            let dir = match spec.shape {
-                Shape::Point => rng.direction(),
-                _ => axis,
-            };
-            [0, 1, 2].map(|i| l[i] + k * dir[i] + rho * e[i])
-        })
-        .collect()
-}
 
 /// The worst error/tolerance ratio seen, with its case.
 #[derive(Default)]
@@ -766,23 +154,12 @@ fn sweep_one(
     }
 }
 
-const SWEEP_LIGHTS: usize = 160;
-const SWEEP_POINTS: usize = 700;
-
+/// The lights and points of `fade::sweep_cases`: random lights, each
+/// followed by a point light with the same fade.
 fn sweep(name: &str, tier: &Tier, f32_width: bool, accuracy: Accuracy, seed: u64) {
-    let mut rng = Rng(seed);
     let mut worst = std::collections::BTreeMap::new();
-    for _ in 0..SWEEP_LIGHTS {
-        let spec = random_spec(&mut rng, accuracy);
-        let points = random_points(&mut rng, &spec, SWEEP_POINTS);
+    for (spec, points) in sweep_cases(seed, accuracy) {
         sweep_one(&spec, f32_width, &points, tier, &mut worst, 1.0);
-        // Point lights with the same fade.
-        let point = Spec {
-            shape: Shape::Point,
-            ..spec
-        };
-        let points = random_points(&mut rng, &point, SWEEP_POINTS / 4);
-        sweep_one(&point, f32_width, &points, tier, &mut worst, 1.0);
     }
     let mut failed = Vec::new();
     for (kind, w) in &worst {
@@ -808,13 +185,13 @@ fn f32_precise_is_within_its_bound_on_every_kernel() {
         &F32_PRECISE,
         true,
         Accuracy::Precise,
-        0x5eed_0001,
+        F32_PRECISE_SEED,
     );
 }
 
 #[test]
 fn f32_fast_is_within_its_bound_on_every_kernel() {
-    sweep("f32 fast", &F32_FAST, true, Accuracy::Fast, 0x5eed_0002);
+    sweep("f32 fast", &F32_FAST, true, Accuracy::Fast, F32_FAST_SEED);
 }
 
 #[test]
@@ -840,15 +217,10 @@ fn robust_path_keeps_the_bound_for_huge_and_tiny_scenes() {
     // everything but the inverse-power fade (left out) and POV-Ray's
     // absolute 1e-10 threshold of the classic fade is scale-invariant, so
     // the unscaled reference holds exactly.
-    let mut rng = Rng(0x5eed_0005);
+    // The lights and points: `fade::scaled_scene_cases`.
     let mut worst = std::collections::BTreeMap::new();
-    for _ in 0..SWEEP_LIGHTS / 2 {
-        let mut spec = random_spec(&mut rng, Accuracy::Precise);
-        if spec.fade_distance == 0.0 {
-            spec.fade_power = 0.0;
-        }
-        let points = random_points(&mut rng, &spec, SWEEP_POINTS / 2);
-        for (f32_width, exponents) in [(true, [-70, -45, 45, 70]), (false, [-900, -600, 600, 900])]
+    for (spec, points) in scaled_scene_cases() {
+        for (f32_width, exponents) in [(true, SCALED_F32_EXPONENTS), (false, SCALED_F64_EXPONENTS)]
         {
             for e in exponents {
                 let tier = if f32_width {
@@ -857,16 +229,7 @@ fn robust_path_keeps_the_bound_for_huge_and_tiny_scenes() {
                     &F64_PRECISE
                 };
                 let scale = 2f64.powi(e);
-                // POV-Ray's threshold is absolute: a fade distance scaled
-                // to 1e-10 or less fades nothing.
-                let spec = if spec.fade_distance * scale <= POVRAY_FADE_EPSILON {
-                    Spec {
-                        fade_power: 0.0,
-                        ..spec
-                    }
-                } else {
-                    spec
-                };
+                let spec = spec.fade_at_scale(scale);
                 sweep_one(&spec, f32_width, &points, tier, &mut worst, scale);
             }
         }

@@ -17,6 +17,8 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod common;
+#[path = "common/sweep.rs"]
+mod sweep;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;
@@ -25,6 +27,11 @@ use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
 use proptest::prelude::*;
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{smoothstep, Accuracy, DSpotLight, Error, Kernel, SpotLight};
+use sweep::{
+    around, at, extreme_cases, high_tightness_cases, known_dark, linspace, narrow_cone_cases,
+    near_90_cases, points_at_angles, setups, Exact, Known, Params, Width, CONE_LADDER,
+    LADDER_TIGHTNESS, WIDTHS,
+};
 
 /// The f64 fast tier promises the f32 precise bound (issue 3).
 const F64_FAST: Tier = F32_PRECISE;
@@ -33,31 +40,12 @@ const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
 
 // ---------------------------------------------------------------------------
 // The two light types behind one interface, with every input given in f64
-// and rounded to the light's type on the way in.
+// and rounded to the light's type on the way in (`Width`, `Params` and the
+// reference `Exact` are in `tests/common/sweep.rs`, shared with the GPU
+// tests, as are the ladders' and the extreme geometry's lights and points).
 // ---------------------------------------------------------------------------
 
-/// Which light type a case runs on.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Width {
-    F32,
-    F64,
-}
-
-const WIDTHS: [Width; 2] = [Width::F32, Width::F64];
-
 impl Width {
-    /// `x` as the light type stores it, back in f64 (exact).
-    fn round(self, x: f64) -> f64 {
-        match self {
-            Width::F32 => f64::from(x as f32),
-            Width::F64 => x,
-        }
-    }
-
-    fn round3(self, p: [f64; 3]) -> [f64; 3] {
-        p.map(|c| self.round(c))
-    }
-
     fn tier(self, accuracy: Accuracy) -> Tier {
         match (self, accuracy) {
             (Width::F32, Accuracy::Precise) => F32_PRECISE,
@@ -69,28 +57,6 @@ impl Width {
 
     fn precise(self) -> Tier {
         self.tier(Accuracy::Precise)
-    }
-}
-
-/// A light's parameters, in f64.
-#[derive(Clone, Copy, Debug)]
-struct Params {
-    location: [f64; 3],
-    point_at: [f64; 3],
-    radius: f64,
-    falloff: f64,
-    tightness: f64,
-}
-
-impl Params {
-    fn cone(location: [f64; 3], point_at: [f64; 3], radius: f64, falloff: f64, t: f64) -> Self {
-        Params {
-            location,
-            point_at,
-            radius,
-            falloff,
-            tightness: t,
-        }
     }
 }
 
@@ -213,76 +179,6 @@ impl Light {
                 out
             }
         }
-    }
-}
-
-// ---------------------------------------------------------------------------
-// The reference, made robust for extreme inputs: the same formula as
-// `RefSpot`, with the offset rescaled before it is squared so that f64::MAX
-// and subnormal coordinates keep their angle.
-// ---------------------------------------------------------------------------
-
-/// `d` scaled so that its largest component is ±1 (`None` if `d` is zero).
-/// Offsets that overflow are taken at half scale first.
-fn offset(from: [f64; 3], to: [f64; 3]) -> Option<[f64; 3]> {
-    let mut d = [0, 1, 2].map(|i| to[i] - from[i]);
-    if d.iter().any(|c| !c.is_finite()) {
-        d = [0, 1, 2].map(|i| to[i] / 2.0 - from[i] / 2.0);
-    }
-    let largest = d.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    (largest > 0.0).then(|| d.map(|c| c / largest))
-}
-
-/// The exact attenuation of a light with the same (rounded) inputs.
-struct Exact {
-    spot: RefSpot,
-}
-
-impl Exact {
-    /// `None` if the light has no axis.
-    fn new(w: Width, p: &Params) -> Option<Exact> {
-        let location = w.round3(p.location);
-        let d = offset(location, w.round3(p.point_at))?;
-        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-        // cos is periodic: reduce the angles exactly (fmod is exact) so that
-        // huge angles keep their meaning when turned into radians.
-        let reduce = |deg: f64| w.round(deg) % 360.0;
-        Some(Exact {
-            spot: RefSpot {
-                location,
-                axis: d.map(|c| c / len),
-                radius_deg: reduce(p.radius),
-                falloff_deg: reduce(p.falloff),
-                tightness: w.round(p.tightness),
-            },
-        })
-    }
-
-    /// The angle from the axis; `None` at the location and for non-finite
-    /// points, where the light gives exactly 0.
-    fn angle(&self, point: [f64; 3]) -> Option<f64> {
-        if point.iter().any(|c| !c.is_finite()) {
-            return None;
-        }
-        let d = offset(self.spot.location, point)?;
-        let a = self.spot.axis;
-        let k = d[0] * a[0] + d[1] * a[1] + d[2] * a[2];
-        let c = [
-            d[1] * a[2] - d[2] * a[1],
-            d[2] * a[0] - d[0] * a[2],
-            d[0] * a[1] - d[1] * a[0],
-        ];
-        Some((c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt().atan2(k))
-    }
-
-    fn at_angle(&self, theta: Option<f64>) -> f64 {
-        theta.map_or(0.0, |t| self.spot.at_angle(t))
-    }
-
-    /// The tier's tolerance; where the exact value is exactly 0 by
-    /// definition (location, non-finite points), none.
-    fn tolerance(&self, tier: Tier, theta: Option<f64>) -> f64 {
-        theta.map_or(0.0, |t| tier.tolerance(&self.spot, t))
     }
 }
 
@@ -424,16 +320,6 @@ fn agreement(spot: &RefSpot, w: Width, accuracy: Accuracy, theta: Option<f64>) -
     (inner - outer).abs() + 2.0 * w.tier(accuracy).abs
 }
 
-/// What a sample's exact value is known to be, beyond the bound.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Known {
-    /// Only the bound is known.
-    Bound,
-    /// Exactly this value.
-    Is(f64),
-}
-
-/// Evaluates `points` of one light under every tier and kernel, through the
 /// scalar, batch and points paths, and checks them against the reference.
 /// `known(i, theta)` says which samples have an exactly known answer.
 fn check_light(
@@ -490,144 +376,16 @@ fn check_light(
     }
 }
 
-/// Exactly 0 where the reference says so by definition (the location and
-/// non-finite points), and behind the light by a clear margin.
-fn known_dark(_: usize, theta: Option<f64>) -> Known {
-    match theta {
-        None => Known::Is(0.0),
-        Some(t) if t > FRAC_PI_2 + CLEARLY_BEHIND => Known::Is(0.0),
-        _ => Known::Bound,
-    }
-}
-
-/// Points this far (radians) past 90° have `d · a < 0` beyond any rounding
-/// of the f32 path (whose angle error is a few 2^-24): the hard cut gives
-/// exactly 0.
-const CLEARLY_BEHIND: f64 = 1e-4;
-
 // ---------------------------------------------------------------------------
-// Geometry: points at a given angle from a light's axis.
+// Narrow cones: the ladder of `sweep::CONE_LADDER`, from 0.001°.
 // ---------------------------------------------------------------------------
-
-/// Two unit vectors completing `a` to an orthonormal basis.
-fn basis(a: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let helper = if a[0].abs() < 0.6 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let cross = |u: [f64; 3], v: [f64; 3]| {
-        [
-            u[1] * v[2] - u[2] * v[1],
-            u[2] * v[0] - u[0] * v[2],
-            u[0] * v[1] - u[1] * v[0],
-        ]
-    };
-    let norm = |u: [f64; 3]| {
-        let l = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-        u.map(|c| c / l)
-    };
-    let b = norm(cross(a, helper));
-    let c = cross(a, b);
-    (b, c)
-}
-
-fn unit(from: [f64; 3], to: [f64; 3]) -> [f64; 3] {
-    let d = [0, 1, 2].map(|i| to[i] - from[i]);
-    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-    d.map(|c| c / l)
-}
-
-/// The point at angle `theta`, azimuth `phi`, distance `r` from the light.
-fn at(p: &Params, theta: f64, phi: f64, r: f64) -> [f64; 3] {
-    let a = unit(p.location, p.point_at);
-    let (b, c) = basis(a);
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = phi.sin_cos();
-    [0, 1, 2].map(|i| p.location[i] + r * (ct * a[i] + st * (cp * b[i] + sp * c[i])))
-}
-
-/// Azimuths cycle by the golden angle, distances through `distances`.
-fn points_at_angles(p: &Params, thetas: &[f64], distances: &[f64]) -> Vec<[f64; 3]> {
-    const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
-    thetas
-        .iter()
-        .enumerate()
-        .map(|(i, &t)| {
-            at(
-                p,
-                t,
-                i as f64 * GOLDEN_ANGLE,
-                distances[i % distances.len()],
-            )
-        })
-        .collect()
-}
-
-/// `n + 1` angles evenly from `lo` to `hi`.
-fn linspace(lo: f64, hi: f64, n: usize) -> impl Iterator<Item = f64> {
-    (0..=n).map(move |i| lo + (hi - lo) * i as f64 / n as f64)
-}
-
-/// Angles just inside and outside `edge` (radians), at relative offsets
-/// from 2^-26 to 2^-6.
-fn around(edge: f64) -> impl Iterator<Item = f64> {
-    (6..=26).flat_map(move |k| {
-        let e = edge * 0.5f64.powi(k);
-        [edge - e, edge, edge + e]
-    })
-}
-
-/// Two setups: the origin looking down +z, and a light off the origin
-/// pointing along a skew direction.
-fn setups() -> [([f64; 3], [f64; 3]); 2] {
-    [
-        ([0.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
-        ([1.5, -2.25, 3.0], [-4.0, 7.0, 11.0]),
-    ]
-}
-
-// ---------------------------------------------------------------------------
-// Narrow cones.
-// ---------------------------------------------------------------------------
-
-/// (radius, falloff) in degrees, from the narrowest cone the issue names up.
-const CONE_LADDER: [(f64, f64); 10] = [
-    (0.001, 0.002),
-    (0.003, 0.005),
-    (0.01, 0.02),
-    (0.03, 0.05),
-    (0.1, 0.2),
-    (0.3, 0.5),
-    (1.0, 2.0),
-    (3.0, 5.0),
-    (10.0, 20.0),
-    (30.0, 45.0),
-];
-
-/// Tightness values: none, the multiply chain (1, 10) and the real power.
-const LADDER_TIGHTNESS: [f64; 4] = [0.0, 1.0, 7.3, 10.0];
 
 #[test]
 fn narrow_cones_meet_the_tier_bound_on_every_path() {
-    /// Samples evenly across the cone and the band, and on to half as far
-    /// again beyond the falloff.
-    const EVEN: usize = 3000;
     let mut sweep = Sweep::default();
-    for (radius, falloff) in CONE_LADDER {
-        for t in LADDER_TIGHTNESS {
-            for (location, point_at) in setups() {
-                let p = Params::cone(location, point_at, radius, falloff, t);
-                let (r, f) = (radius.to_radians(), falloff.to_radians());
-                let thetas: Vec<f64> = linspace(0.0, 1.5 * f, EVEN)
-                    .chain(around(r))
-                    .chain(around(f))
-                    .collect();
-                let points = points_at_angles(&p, &thetas, &[0.5, 20.0, 1000.0]);
-                for w in WIDTHS {
-                    check_light(&mut sweep, "narrow", w, &p, &points, &known_dark);
-                }
-            }
+    for (p, points) in narrow_cone_cases() {
+        for w in WIDTHS {
+            check_light(&mut sweep, "narrow", w, &p, &points, &known_dark);
         }
     }
     sweep.finish("narrow_cones");
@@ -696,49 +454,26 @@ fn check_cosines(sweep: &mut Sweep, name: &str, w: Width, p: &Params, cosines: &
 // High tightness near the axis; tightness 100 near 90°.
 // ---------------------------------------------------------------------------
 
+/// Tightness 63 to 1000 near the axis: `sweep::high_tightness_cases`.
 #[test]
 fn high_tightness_near_the_axis_keeps_the_bound() {
     let mut sweep = Sweep::default();
-    // 63 and 64 run the multiply chain, 65 and up the real power.
-    for t in [63.0, 64.0, 65.0, 100.0, 100.5, 1000.0, 999.75] {
-        // No band, a wide band, a narrow one.
-        for (radius, falloff) in [(95.0, 0.0), (10.0, 20.0), (0.5, 1.0)] {
-            for (location, point_at) in setups() {
-                let p = Params::cone(location, point_at, radius, falloff, t);
-                // (cos θ)^1000 falls to 2^-64 by θ ≈ 0.3; sample to 0.5,
-                // evenly and logarithmically from 1e-7.
-                let thetas: Vec<f64> = linspace(0.0, 0.5, 3000)
-                    .chain((0..=300).map(|i| 1e-7 * 10f64.powf(i as f64 / 50.0)))
-                    .collect();
-                let points = points_at_angles(&p, &thetas, &[0.3, 7.0, 300.0]);
-                for w in WIDTHS {
-                    check_light(&mut sweep, "tight", w, &p, &points, &known_dark);
-                }
-            }
+    for (p, points) in high_tightness_cases() {
+        for w in WIDTHS {
+            check_light(&mut sweep, "tight", w, &p, &points, &known_dark);
         }
     }
     sweep.finish("high_tightness");
 }
 
+/// Tightness 100 (and 100.25, 10, 1) from 80° to 100°:
+/// `sweep::near_90_cases`.
 #[test]
 fn tightness_100_near_90_degrees_gives_tiny_finite_values() {
     let mut sweep = Sweep::default();
-    // Radius >= 90: no band, only (cos θ)^t and the cut.
-    for radius in [90.0, 95.0, 120.0] {
-        for t in [100.0, 100.25, 10.0, 1.0] {
-            for (location, point_at) in setups() {
-                let p = Params::cone(location, point_at, radius, 45.0, t);
-                let deg = |d: f64| d.to_radians();
-                let thetas: Vec<f64> = linspace(deg(80.0), deg(90.0), 2000)
-                    .chain(around(deg(89.99)))
-                    .chain(around(FRAC_PI_2))
-                    .chain(linspace(deg(90.0), deg(100.0), 200))
-                    .collect();
-                let points = points_at_angles(&p, &thetas, &[1.0, 50.0, 2000.0]);
-                for w in WIDTHS {
-                    check_light(&mut sweep, "near 90", w, &p, &points, &known_dark);
-                }
-            }
+    for (p, points) in near_90_cases() {
+        for w in WIDTHS {
+            check_light(&mut sweep, "near 90", w, &p, &points, &known_dark);
         }
     }
     sweep.finish("near_90");
@@ -839,273 +574,8 @@ fn cos_and_angle(deg: f64) -> (f64, f64) {
 }
 
 // ---------------------------------------------------------------------------
-// Extreme geometry.
+// Extreme geometry: the lights and points of `sweep::extreme_cases`.
 // ---------------------------------------------------------------------------
-
-/// The width's extreme values, as f64.
-struct Extremes {
-    max: f64,
-    /// The smallest subnormal.
-    tiny: f64,
-    /// A subnormal in the middle of the range.
-    subnormal: f64,
-}
-
-impl Width {
-    fn extremes(self) -> Extremes {
-        match self {
-            Width::F32 => Extremes {
-                max: f64::from(f32::MAX),
-                tiny: f64::from(f32::from_bits(1)),
-                subnormal: f64::from(f32::MIN_POSITIVE) / 1024.0,
-            },
-            Width::F64 => Extremes {
-                max: f64::MAX,
-                tiny: f64::from_bits(1),
-                subnormal: f64::MIN_POSITIVE / 1024.0,
-            },
-        }
-    }
-
-    /// The neighbours of `x` in the light's type.
-    fn neighbours(self, x: f64) -> [f64; 2] {
-        match self {
-            Width::F32 => {
-                let x = x as f32;
-                [f64::from(x.next_down()), f64::from(x.next_up())]
-            }
-            Width::F64 => [x.next_down(), x.next_up()],
-        }
-    }
-}
-
-/// A light and its points, each with what is exactly known of it.
-struct Extreme {
-    name: String,
-    params: Params,
-    points: Vec<([f64; 3], Known)>,
-}
-
-/// Angles (radians) that visit the axis, both sides of both cone edges,
-/// 90° and behind the light.
-fn probe_angles(p: &Params) -> Vec<f64> {
-    let (r, f) = (p.radius.abs().to_radians(), p.falloff.abs().to_radians());
-    let mut thetas = vec![0.0, 0.5 * r, r, 0.5 * (r + f), f, 1.2 * f];
-    thetas.extend([45.0, 89.0, 89.99, 90.01, 91.0, 135.0, 180.0].map(f64::to_radians));
-    thetas.retain(|t| *t <= PI);
-    thetas
-}
-
-/// Points at the probe angles, at each distance.
-fn probes(p: &Params, distances: &[f64]) -> Vec<([f64; 3], Known)> {
-    let mut out = Vec::new();
-    for (j, &r) in distances.iter().enumerate() {
-        for (i, &theta) in probe_angles(p).iter().enumerate() {
-            out.push((at(p, theta, (i + 3 * j) as f64, r), Known::Bound));
-        }
-    }
-    out
-}
-
-/// Points that must give exactly 0: the light's own location, and every
-/// mix of NaN and infinities with finite components.
-fn dark_points(p: &Params) -> Vec<([f64; 3], Known)> {
-    let mut out = vec![(p.location, Known::Is(0.0))];
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        for i in 0..3 {
-            let mut q = p.location;
-            q[i] = bad;
-            out.push((q, Known::Is(0.0)));
-            let mut q = [1.0, -2.0, 3.0];
-            q[i] = bad;
-            out.push((q, Known::Is(0.0)));
-        }
-        out.push(([bad; 3], Known::Is(0.0)));
-    }
-    out.push(([f64::INFINITY, f64::NEG_INFINITY, f64::NAN], Known::Is(0.0)));
-    out
-}
-
-/// The cones every extreme geometry is tried with: a wide band with a real
-/// tightness, a narrow band, and no band with a high tightness.
-const EXTREME_CONES: [(f64, f64, f64); 3] =
-    [(10.0, 20.0, 7.3), (0.01, 0.02, 0.0), (95.0, 0.0, 100.5)];
-
-fn extreme_cases(w: Width) -> Vec<Extreme> {
-    let Extremes {
-        max,
-        tiny,
-        subnormal,
-    } = w.extremes();
-    let mut cases = Vec::new();
-    let mut add = |name: String, params: Params, mut points: Vec<([f64; 3], Known)>| {
-        points.extend(dark_points(&params));
-        cases.push(Extreme {
-            name,
-            params,
-            points,
-        });
-    };
-    let dir = [0.3, -0.4, 0.866];
-    let along = |l: [f64; 3], d: [f64; 3], s: f64| [0, 1, 2].map(|i| l[i] + s * d[i]);
-
-    for (radius, falloff, t) in EXTREME_CONES {
-        let cone = |location, point_at| Params::cone(location, point_at, radius, falloff, t);
-
-        // Lights far from the origin; points from one unit of the type away
-        // to the light's own distance from the origin.
-        for l in [[1e6, -2e6, 3e7], [3e7, 3e7, -3e7], [-1e6, 1e6, 1e6]] {
-            for s in [16.0, 1e4] {
-                let p = cone(l, along(l, dir, s));
-                let mut points = probes(&p, &[1.0, 100.0, 1e4, 1e6, 3e7]);
-                if w == Width::F64 {
-                    points.extend(probes(&p, &[1e-6]));
-                }
-                for i in 0..3 {
-                    for n in w.neighbours(p.location[i]) {
-                        let mut q = p.location;
-                        q[i] = n;
-                        points.push((q, Known::Bound));
-                    }
-                }
-                points.push(([0.0; 3], Known::Bound));
-                add(format!("far light {l:?} point_at +{s}"), p, points);
-            }
-        }
-
-        // Points very close to the light, and 1e-30 along its axis.
-        for l in [[0.0, 0.0, 0.0], [1.0, 2.0, 3.0]] {
-            let p = cone(l, along(l, [0.2, 0.5, -1.0], 1.0));
-            let mut points = probes(&p, &[1e-6, 1e-12, 1e-20, 1e-30]);
-            let a = unit(p.location, p.point_at);
-            points.push((along(l, a, 1e-30), Known::Bound));
-            points.push((along(l, a, 1e-6), Known::Bound));
-            add(format!("near light {l:?}"), p, points);
-        }
-
-        // Points exactly on an axis along a coordinate direction: exactly 1;
-        // exactly behind or perpendicular: exactly 0.
-        for axis in 0..3 {
-            for sign in [1.0, -1.0] {
-                for (l, scales) in [
-                    ([0.0; 3], vec![tiny, subnormal, 1e-30, 1e-6, 1.0, 1e30, max]),
-                    ([0.5, -0.25, 8.0], vec![1.0, 64.0, 1e6]),
-                ] {
-                    let mut e = [0.0; 3];
-                    e[axis] = sign;
-                    let mut perp = [0.0; 3];
-                    perp[(axis + 1) % 3] = 1.0;
-                    let p = cone(l, along(l, e, 1.0));
-                    let mut points = Vec::new();
-                    for &s in &scales {
-                        points.push((along(l, e, s), Known::Is(1.0)));
-                        points.push((along(l, e, -s), Known::Is(0.0)));
-                        points.push((along(l, perp, s), Known::Is(0.0)));
-                    }
-                    add(format!("on axis {e:?} from {l:?}"), p, points);
-                }
-            }
-        }
-
-        // The type's largest coordinates.
-        let z = cone([0.0; 3], [0.0, 0.0, 1.0]);
-        add(
-            "MAX coordinates, light at the origin".into(),
-            z,
-            vec![
-                ([0.0, 0.0, max], Known::Is(1.0)),
-                ([0.0, 0.0, -max], Known::Is(0.0)),
-                ([max, 0.0, 0.0], Known::Is(0.0)),
-                ([max, 0.0, max], Known::Bound),
-                ([max, max, max], Known::Bound),
-                ([-max, max, max], Known::Bound),
-                ([max, -max, -max], Known::Bound),
-                ([1.0, 0.0, max], Known::Bound),
-                ([max, max, 1.0], Known::Bound),
-            ],
-        );
-        add(
-            "MAX coordinates, light at -MAX towards +MAX".into(),
-            cone([-max; 3], [max; 3]),
-            vec![
-                ([max; 3], Known::Bound),
-                ([0.0; 3], Known::Bound),
-                ([max, -max, max], Known::Bound),
-                ([max, max, -max], Known::Bound),
-                ([-max, -max, max], Known::Bound),
-                ([1.0, 2.0, 3.0], Known::Bound),
-            ],
-        );
-        add(
-            "MAX coordinates, light at +MAX towards -MAX".into(),
-            cone([max, 0.0, 0.0], [-max, 0.0, 0.0]),
-            vec![
-                ([-max, 0.0, 0.0], Known::Is(1.0)),
-                ([0.0, 0.0, 0.0], Known::Is(1.0)),
-                ([-max, max, 0.0], Known::Bound),
-                ([-max, -max, max], Known::Bound),
-                ([max, max, 0.0], Known::Is(0.0)),
-                ([max, 1.0, 0.0], Known::Is(0.0)),
-            ],
-        );
-        add(
-            "MAX point_at from the origin".into(),
-            cone([0.0; 3], [max, max, max]),
-            vec![
-                ([max; 3], Known::Bound),
-                ([1.0; 3], Known::Bound),
-                ([max, max, 0.0], Known::Bound),
-                ([-max; 3], Known::Is(0.0)),
-            ],
-        );
-
-        // Subnormal coordinates.
-        let sub_axis = cone([0.0; 3], [0.0, 0.0, tiny]);
-        add(
-            "subnormal point_at and points".into(),
-            sub_axis,
-            vec![
-                ([0.0, 0.0, tiny], Known::Is(1.0)),
-                ([0.0, 0.0, subnormal], Known::Is(1.0)),
-                ([0.0, 0.0, -tiny], Known::Is(0.0)),
-                ([tiny, tiny, 0.0], Known::Is(0.0)),
-                ([tiny, 0.0, tiny], Known::Bound),
-                ([subnormal, 0.0, 2.0 * subnormal], Known::Bound),
-                ([tiny, -tiny, 3.0 * subnormal], Known::Bound),
-                ([subnormal, subnormal, subnormal * 600.0], Known::Bound),
-                ([1.0, 1.0, 1.0], Known::Bound),
-                ([tiny, 0.0, 1.0], Known::Bound),
-            ],
-        );
-        let l = [subnormal, -subnormal, tiny];
-        add(
-            "subnormal location".into(),
-            cone(l, [subnormal, -subnormal, 1.0]),
-            vec![
-                ([subnormal, -subnormal, 2.0 * subnormal], Known::Is(1.0)),
-                ([subnormal, -subnormal, 1.0], Known::Is(1.0)),
-                ([subnormal, -subnormal, -1.0], Known::Is(0.0)),
-                ([2.0 * subnormal, -subnormal, 3.0 * subnormal], Known::Bound),
-                ([0.0, 0.0, 0.0], Known::Bound),
-                ([tiny, tiny, 1e-30], Known::Bound),
-                ([1e-3, 0.0, 1.0], Known::Bound),
-            ],
-        );
-
-        // point_at very close to and very far from the location.
-        for l in [[0.0, 0.0, 0.0], [1.0, 2.0, 3.0]] {
-            for s in [1e-6, 1e30] {
-                let p = cone(l, along(l, dir, s));
-                add(
-                    format!("point_at {s} from {l:?}"),
-                    p,
-                    probes(&p, &[1e-3, 1.0, 1e3]),
-                );
-            }
-        }
-    }
-    cases
-}
 
 #[test]
 fn extreme_geometry_stays_finite_in_range_and_within_bound() {
