@@ -31,9 +31,9 @@ use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
 use spotlight::glam::Vec3;
 use spotlight::{Accuracy, Attenuation, Kernel, Real};
 use sweep::{
-    dot, dvec3, normalized, point_at_angle, random_angle, random_light, random_points, sweep_cases,
-    to_f32_exact, vec3, Rng, Spec, CLOSEST_F32, CLOSEST_F64, F32_SWEEP_SEED, F64_SWEEP_SEED,
-    MAX_POINTS_PER_LIGHT, MIN_POINTS_PER_LIGHT, SWEEP_LIGHTS,
+    at_jump, dot, dvec3, normalized, point_at_angle, random_angle, random_light, random_points,
+    sweep_cases, to_f32_exact, vec3, Rng, Spec, CLOSEST_F32, CLOSEST_F64, F32_SWEEP_SEED,
+    F64_SWEEP_SEED, MAX_POINTS_PER_LIGHT, MIN_POINTS_PER_LIGHT, SWEEP_LIGHTS,
 };
 
 /// The f64 light's Fast tier is held to the f32 Precise bound.
@@ -174,20 +174,6 @@ fn tier64(accuracy: Accuracy) -> Tier {
         Accuracy::Precise => F64_PRECISE,
         Accuracy::Fast => F64_FAST,
     }
-}
-
-/// Whether angle `theta` is within twice the tier's angle slack of a jump
-/// of the attenuation: the 90° cut, a hard edge, or a band narrower than
-/// the slack.
-fn at_jump(spec: &Spec, tier: &Tier, theta: f64) -> bool {
-    let slack = 2.0 * (theta * tier.angle_rel + tier.angle_abs);
-    let r = spec.radius.abs().to_radians();
-    let f = spec.falloff.abs().to_radians();
-    let mut jumps = vec![FRAC_PI_2];
-    if r < FRAC_PI_2 && (f <= r || f - r < slack) {
-        jumps.push(r);
-    }
-    jumps.iter().any(|&e| (theta - e).abs() <= slack)
 }
 
 fn soa32(points: &[[f64; 3]]) -> [Vec<f32>; 3] {

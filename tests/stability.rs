@@ -320,6 +320,7 @@ fn agreement(spot: &RefSpot, w: Width, accuracy: Accuracy, theta: Option<f64>) -
     (inner - outer).abs() + 2.0 * w.tier(accuracy).abs
 }
 
+/// Evaluates `points` of one light under every tier and kernel, through the
 /// scalar, batch and points paths, and checks them against the reference.
 /// `known(i, theta)` says which samples have an exactly known answer.
 fn check_light(

@@ -322,6 +322,20 @@ pub fn point_at_angle(rng: &mut Rng, reference: &RefSpot, theta: f64) -> [f64; 3
     [0, 1, 2].map(|i| reference.location[i] + dist * dir[i])
 }
 
+/// Whether angle `theta` is within twice the tier's angle slack of a jump
+/// of the attenuation: the 90° cut, a hard edge, or a band narrower than
+/// the slack.
+pub fn at_jump(spec: &Spec, tier: &Tier, theta: f64) -> bool {
+    let slack = 2.0 * (theta * tier.angle_rel + tier.angle_abs);
+    let r = spec.radius.abs().to_radians();
+    let f = spec.falloff.abs().to_radians();
+    let mut jumps = vec![FRAC_PI_2];
+    if r < FRAC_PI_2 && (f <= r || f - r < slack) {
+        jumps.push(r);
+    }
+    jumps.iter().any(|&e| (theta - e).abs() <= slack)
+}
+
 /// How close to an edge (relative angle) samples are placed: about the
 /// resolution of each float type's inputs, and a little below.
 pub const CLOSEST_F32: f64 = 1e-9;
@@ -492,8 +506,6 @@ pub enum Known {
     /// Exactly this value.
     Is(f64),
 }
-
-/// Evaluates `points` of one light under every tier and kernel, through the
 
 /// Exactly 0 where the reference says so by definition (the location and
 /// non-finite points), and behind the light by a clear margin.
