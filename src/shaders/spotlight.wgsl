@@ -26,8 +26,9 @@
 // renderer's shader or imported as a module.
 //
 // Inputs: any f32 point. Non-finite coordinates give 0; a point at the
-// light's location gives 0; subnormal coordinates count as 0 (GPUs may
-// flush them). The result is finite and never NaN.
+// light's location gives 0; subnormal coordinates are taken as they are
+// or as 0, as the device has them (Vulkan lets it flush them; lavapipe
+// keeps them). The result is finite and never NaN.
 
 // --- the lights' parameters ---------------------------------------------------
 // Every struct is a whole number of 16-byte rows, with no vec3 that is not
