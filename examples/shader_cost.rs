@@ -27,7 +27,7 @@
 //!    for the WGSL struct, into a WGSL constructor: `const COST_LIGHT:
 //!    SpotLight = SpotLight(vec3<f32>(…), …);`. The decoded constant is
 //!    read back from naga's module and checked against the bytes, bit for
-//!    bit.
+//!    bit (`light_constant` of `tests/common/shader_variants.rs`).
 //! 2. The module under test (`spotlight::shader::WGSL`, or a variant of
 //!    `tests/common/shader_variants.rs`) gets one compute entry point,
 //!    `cost_out[0] = spot_intensity(COST_LIGHT, cost_points[0].xyz)`, with
@@ -73,7 +73,9 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::Command;
 
-use shader_variants::{builtin_pow_variant_of, main_path_variant, NaiveSpot, NAIVE_WGSL};
+use shader_variants::{
+    builtin_pow_variant_of, light_constant, main_path_variant, parse, NaiveSpot, NAIVE_WGSL,
+};
 use spotlight::glam::Vec3;
 use spotlight::{Accuracy, CylinderLight, PointLight, SpotLight};
 
@@ -362,156 +364,6 @@ fn configs() -> Vec<Config> {
         naive_key(TARGET_TIGHTNESS, 45.0, "classic"),
     ));
     rows
-}
-
-// --- the light as a WGSL constant -----------------------------------------------
-
-/// Parses and validates WGSL, panicking with naga's report.
-fn parse(source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
-    let module = naga::front::wgsl::parse_str(source)
-        .unwrap_or_else(|e| panic!("WGSL does not parse:\n{}", e.emit_to_string(source)));
-    let info = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("WGSL does not validate:\n{}", e.emit_to_string(source)));
-    (module, info)
-}
-
-fn find_type(module: &naga::Module, name: &str) -> naga::Handle<naga::Type> {
-    module
-        .types
-        .iter()
-        .find(|(_, ty)| ty.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("no WGSL type {name}"))
-        .0
-}
-
-/// A WGSL constructor expression for the value of type `ty` whose 32-bit
-/// words start at word `at` of `words`: f32 and u32 scalars, vec3<f32> and
-/// structs of them (what the lights' structs hold).
-fn wgsl_value(
-    module: &naga::Module,
-    ty: naga::Handle<naga::Type>,
-    words: &[u32],
-    at: usize,
-) -> String {
-    use naga::{Scalar, TypeInner, VectorSize};
-    let scalar = |s: Scalar, word: u32| match s {
-        Scalar::F32 => {
-            let x = f32::from_bits(word);
-            assert!(x.is_finite(), "a light parameter is not finite: {x}");
-            // Rust prints the shortest decimal that reads back as the same
-            // f32; the `f` suffix makes WGSL read it as f32 directly.
-            format!("{x:?}f")
-        }
-        Scalar::U32 => format!("{word}u"),
-        other => panic!("unexpected scalar {other:?} in a light struct"),
-    };
-    match &module.types[ty].inner {
-        TypeInner::Scalar(s) => scalar(*s, words[at]),
-        TypeInner::Vector {
-            size: VectorSize::Tri,
-            scalar: s,
-        } => format!(
-            "vec3<f32>({}, {}, {})",
-            scalar(*s, words[at]),
-            scalar(*s, words[at + 1]),
-            scalar(*s, words[at + 2])
-        ),
-        TypeInner::Struct { members, span } => {
-            assert!(
-                at + *span as usize / 4 <= words.len(),
-                "the bytes are shorter than the struct"
-            );
-            let fields: Vec<String> = members
-                .iter()
-                .map(|m| wgsl_value(module, m.ty, words, at + m.offset as usize / 4))
-                .collect();
-            format!(
-                "{}({})",
-                module.types[ty].name.as_deref().unwrap(),
-                fields.join(", ")
-            )
-        }
-        other => panic!("unexpected type {other:?} in a light struct"),
-    }
-}
-
-/// The words at their offsets (in words) that the constant expression
-/// `expr` of naga's module holds, from word `at` on: the read-back that
-/// checks the constructor.
-fn constant_words(
-    module: &naga::Module,
-    ty: naga::Handle<naga::Type>,
-    expr: naga::Handle<naga::Expression>,
-    at: usize,
-    out: &mut BTreeMap<usize, u32>,
-) {
-    use naga::{Expression, Literal, TypeInner};
-    match &module.global_expressions[expr] {
-        Expression::Literal(Literal::F32(x)) => {
-            out.insert(at, x.to_bits());
-        }
-        Expression::Literal(Literal::U32(x)) => {
-            out.insert(at, *x);
-        }
-        Expression::Constant(c) => constant_words(module, ty, module.constants[*c].init, at, out),
-        Expression::Compose { components, .. } => match &module.types[ty].inner {
-            TypeInner::Struct { members, .. } => {
-                for (m, &c) in members.iter().zip(components) {
-                    constant_words(module, m.ty, c, at + m.offset as usize / 4, out);
-                }
-            }
-            TypeInner::Vector { .. } => {
-                for (i, &c) in components.iter().enumerate() {
-                    constant_words(module, ty, c, at + i, out);
-                }
-            }
-            other => panic!("unexpected composite {other:?}"),
-        },
-        other => panic!("unexpected constant expression {other:?}"),
-    }
-}
-
-/// The WGSL declaration `const COST_LIGHT: ty = …;` for these bytes, whose
-/// layout is that of the WGSL struct `ty` in `module_source`.
-fn light_constant(module_source: &str, ty: &str, bytes: &[u8]) -> String {
-    let (module, _) = parse(module_source);
-    let handle = find_type(&module, ty);
-    let naga::TypeInner::Struct { span, .. } = module.types[handle].inner else {
-        panic!("{ty} is not a struct");
-    };
-    assert_eq!(
-        span as usize,
-        bytes.len(),
-        "{ty}: the bytes are the struct's size"
-    );
-    let words: Vec<u32> = bytes
-        .chunks_exact(4)
-        .map(|c| u32::from_ne_bytes(c.try_into().unwrap()))
-        .collect();
-    let declaration = format!(
-        "const COST_LIGHT: {ty} = {};",
-        wgsl_value(&module, handle, &words, 0)
-    );
-
-    // Read the constant back from naga and compare every word.
-    let (module, _) = parse(&format!("{module_source}\n{declaration}"));
-    let (_, constant) = module
-        .constants
-        .iter()
-        .find(|(_, c)| c.name.as_deref() == Some("COST_LIGHT"))
-        .expect("the constant is declared");
-    let mut read = BTreeMap::new();
-    constant_words(&module, constant.ty, constant.init, 0, &mut read);
-    let expected: BTreeMap<usize, u32> = words.iter().copied().enumerate().collect();
-    assert_eq!(
-        read, expected,
-        "{ty}: the WGSL constant holds the bytes exactly"
-    );
-    declaration
 }
 
 // --- SPIR-V ------------------------------------------------------------------------
@@ -824,7 +676,7 @@ fn main() {
     let mut rows = Vec::new();
     for (n, config) in configs().into_iter().enumerate() {
         let (whole_source, main_source) = config.module.sources(&settings.crate_wgsl);
-        let constant = light_constant(&whole_source, config.ty, &config.bytes);
+        let constant = light_constant(&whole_source, "COST_LIGHT", config.ty, &config.bytes);
         let body = format!(
             "cost_out[0] = {}(COST_LIGHT, cost_points[0].xyz);",
             config.function

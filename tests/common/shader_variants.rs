@@ -9,6 +9,12 @@
 //!   polynomials;
 //! - [`main_path_variant`]: a module with the point-dependent rescaling of
 //!   `spotlight_offset` switched off, for counting the common path alone.
+//! - [`light_constant`]: a light's `gpu_params().to_bytes()` as a WGSL
+//!   `const` of its struct (checked bit for bit against naga's reading of
+//!   it), so a shader can be compiled with the light's shape known:
+//!   `examples/shader_cost.rs` counts the SPIR-V of such shaders,
+//!   `examples/gpu_branches.rs` times them against the light read from a
+//!   storage buffer.
 //!
 //! Every rewrite is textual and checked: it panics, naming what it looked
 //! for, unless the text it replaces occurs exactly once, so a change in
@@ -22,6 +28,8 @@
 //! mod shader_variants;
 //! ```
 #![allow(dead_code)]
+
+use std::collections::BTreeMap;
 
 /// The naive cosine-space spotlight: `struct NaiveSpot` and
 /// `fn naive_spot_intensity(light: NaiveSpot, point: vec3<f32>) -> f32`.
@@ -248,4 +256,165 @@ pub fn main_path_variant(source: &str) -> String {
         "if (false) {",
         "the rescaling branch of spotlight_offset",
     )
+}
+
+// --- the light as a WGSL constant -----------------------------------------------
+
+/// Parses and validates WGSL, panicking with naga's report.
+pub fn parse(source: &str) -> (naga::Module, naga::valid::ModuleInfo) {
+    let module = naga::front::wgsl::parse_str(source)
+        .unwrap_or_else(|e| panic!("WGSL does not parse:\n{}", e.emit_to_string(source)));
+    let info = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("WGSL does not validate:\n{}", e.emit_to_string(source)));
+    (module, info)
+}
+
+pub fn find_type(module: &naga::Module, name: &str) -> naga::Handle<naga::Type> {
+    module
+        .types
+        .iter()
+        .find(|(_, ty)| ty.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no WGSL type {name}"))
+        .0
+}
+
+/// A WGSL constructor expression for the value of type `ty` whose 32-bit
+/// words start at word `at` of `words`: f32 and u32 scalars, vec3<f32> and
+/// structs of them (what the lights' structs hold).
+pub fn wgsl_value(
+    module: &naga::Module,
+    ty: naga::Handle<naga::Type>,
+    words: &[u32],
+    at: usize,
+) -> String {
+    use naga::{Scalar, TypeInner, VectorSize};
+    let scalar = |s: Scalar, word: u32| match s {
+        Scalar::F32 => {
+            let x = f32::from_bits(word);
+            assert!(x.is_finite(), "a light parameter is not finite: {x}");
+            // Rust prints the shortest decimal that reads back as the same
+            // f32; the `f` suffix makes WGSL read it as f32 directly.
+            format!("{x:?}f")
+        }
+        Scalar::U32 => format!("{word}u"),
+        other => panic!("unexpected scalar {other:?} in a light struct"),
+    };
+    match &module.types[ty].inner {
+        TypeInner::Scalar(s) => scalar(*s, words[at]),
+        TypeInner::Vector {
+            size: VectorSize::Tri,
+            scalar: s,
+        } => format!(
+            "vec3<f32>({}, {}, {})",
+            scalar(*s, words[at]),
+            scalar(*s, words[at + 1]),
+            scalar(*s, words[at + 2])
+        ),
+        TypeInner::Struct { members, span } => {
+            assert!(
+                at + *span as usize / 4 <= words.len(),
+                "the bytes are shorter than the struct"
+            );
+            let fields: Vec<String> = members
+                .iter()
+                .map(|m| wgsl_value(module, m.ty, words, at + m.offset as usize / 4))
+                .collect();
+            format!(
+                "{}({})",
+                module.types[ty].name.as_deref().unwrap(),
+                fields.join(", ")
+            )
+        }
+        other => panic!("unexpected type {other:?} in a light struct"),
+    }
+}
+
+/// The words at their offsets (in words) that the constant expression
+/// `expr` of naga's module holds, from word `at` on: the read-back that
+/// checks the constructor.
+pub fn constant_words(
+    module: &naga::Module,
+    ty: naga::Handle<naga::Type>,
+    expr: naga::Handle<naga::Expression>,
+    at: usize,
+    out: &mut BTreeMap<usize, u32>,
+) {
+    use naga::{Expression, Literal, TypeInner};
+    match &module.global_expressions[expr] {
+        Expression::Literal(Literal::F32(x)) => {
+            out.insert(at, x.to_bits());
+        }
+        Expression::Literal(Literal::U32(x)) => {
+            out.insert(at, *x);
+        }
+        Expression::Constant(c) => constant_words(module, ty, module.constants[*c].init, at, out),
+        Expression::Compose { components, .. } => match &module.types[ty].inner {
+            TypeInner::Struct { members, .. } => {
+                for (m, &c) in members.iter().zip(components) {
+                    constant_words(module, m.ty, c, at + m.offset as usize / 4, out);
+                }
+            }
+            TypeInner::Vector { .. } => {
+                for (i, &c) in components.iter().enumerate() {
+                    constant_words(module, ty, c, at + i, out);
+                }
+            }
+            other => panic!("unexpected composite {other:?}"),
+        },
+        other => panic!("unexpected constant expression {other:?}"),
+    }
+}
+
+/// The WGSL declaration `const {name}: {ty} = {ty}(…);` of the light whose
+/// bytes (e.g. `gpu_params().to_bytes()`) have the layout of the WGSL
+/// struct `ty` in `module_source`: each 32-bit word, decoded at the member
+/// offsets naga computes, becomes a literal (f32 in its shortest exact
+/// decimal, u32 as is). The constant is then read back from naga's module
+/// of `module_source` + the declaration and checked against the bytes,
+/// word for word, bit for bit.
+///
+/// # Panics
+/// If `module_source` (or it with the declaration) does not validate, if
+/// `ty` is not a struct of f32, u32 and vec3<f32> members (nested structs
+/// allowed) of exactly `bytes.len()` bytes, if an f32 word is not finite,
+/// or if the read-back differs.
+pub fn light_constant(module_source: &str, name: &str, ty: &str, bytes: &[u8]) -> String {
+    let (module, _) = parse(module_source);
+    let handle = find_type(&module, ty);
+    let naga::TypeInner::Struct { span, .. } = module.types[handle].inner else {
+        panic!("{ty} is not a struct");
+    };
+    assert_eq!(
+        span as usize,
+        bytes.len(),
+        "{ty}: the bytes are the struct's size"
+    );
+    let words: Vec<u32> = bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_ne_bytes(c.try_into().unwrap()))
+        .collect();
+    let declaration = format!(
+        "const {name}: {ty} = {};",
+        wgsl_value(&module, handle, &words, 0)
+    );
+
+    // Read the constant back from naga and compare every word.
+    let (module, _) = parse(&format!("{module_source}\n{declaration}"));
+    let (_, constant) = module
+        .constants
+        .iter()
+        .find(|(_, c)| c.name.as_deref() == Some(name))
+        .expect("the constant is declared");
+    let mut read = BTreeMap::new();
+    constant_words(&module, constant.ty, constant.init, 0, &mut read);
+    let expected: BTreeMap<usize, u32> = words.iter().copied().enumerate().collect();
+    assert_eq!(
+        read, expected,
+        "{ty}: the WGSL constant holds the bytes exactly"
+    );
+    declaration
 }
