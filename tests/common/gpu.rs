@@ -189,8 +189,9 @@ impl Gpu {
     }
 
     /// [`Gpu::run`], also returning the wall time of the compute dispatches
-    /// alone (from each submission to its completion, summed over the
-    /// chunks; without compiling, uploads and read-back). For measurements,
+    /// (from each submission to its completion, summed over the chunks;
+    /// without compiling and read-back, but with the upload of the chunk's
+    /// inputs, which wgpu performs at that submission). For measurements,
     /// not for assertions.
     pub fn run_timed(
         &self,
