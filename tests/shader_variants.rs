@@ -146,7 +146,8 @@ fn main_path_variants_validate() {
             main_path_variant(&builtin_pow_variant()),
         ),
     ] {
-        assert_eq!(source.matches("if (false) {").count(), 2, "{what}");
+        // spotlight_offset's one rare-branch condition.
+        assert_eq!(source.matches("if (false) {").count(), 1, "{what}");
         validate(what, &format!("{source}\n{CRATE_LIGHTS_ENTRY}"));
     }
 }
