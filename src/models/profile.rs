@@ -39,6 +39,17 @@ pub(crate) enum Power {
 /// multiplies, fewer than the `exp2`/`log2` polynomials.
 const MAX_CHAIN_POWER: f64 = 64.0;
 
+/// The power for a tightness that is not a short multiply chain: the
+/// direct `log2` where the band is dark beyond `u = DIRECT_V_MAX`, the
+/// general one otherwise.
+pub(crate) fn real_power(band: Band, u_edge: f64) -> Power {
+    if band != Band::None && u_edge <= DIRECT_V_MAX {
+        Power::RealNear
+    } else {
+        Power::Real
+    }
+}
+
 /// `(1 − u)^t · band(u)`, with everything that depends only on the light
 /// computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -70,10 +81,8 @@ impl<F: Real> Profile<F> {
             Power::None
         } else if tightness <= MAX_CHAIN_POWER && libm::trunc(tightness) == tightness {
             Power::Int(tightness as u32)
-        } else if band != Band::None && u_edge <= DIRECT_V_MAX {
-            Power::RealNear
         } else {
-            Power::Real
+            real_power(band, u_edge)
         };
         // (1 − u)^n >= 2^FLUSH  ⇔  u <= 1 − 2^(FLUSH/n).
         let int_u_max = match power {

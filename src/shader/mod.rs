@@ -70,7 +70,7 @@ use crate::lights::cylinder::CylinderLight;
 use crate::lights::point::PointLight;
 use crate::lights::spot::SpotLight;
 use crate::models::fade::{FadeKind, FadeModel};
-use crate::models::profile::{Band, Power, Profile};
+use crate::models::profile::{real_power, Band, Power, Profile};
 
 /// The WGSL module: the three lights, their structs and functions
 /// (`src/shaders/spotlight.wgsl`, then the polynomials that
@@ -280,11 +280,12 @@ impl GpuProfile {
             Power::Int(n) if n <= GPU_MAX_CHAIN_POWER => (1, n),
             // A longer chain would round too often in f32: the general
             // power instead (direct where the profile is dark beyond 1/2).
-            Power::Int(_) | Power::Real | Power::RealNear => {
-                let near =
-                    p.band != Band::None && f64::from(p.u_edge) <= crate::curves::pow::DIRECT_V_MAX;
-                (if near { 3 } else { 2 }, 0)
-            }
+            Power::Int(_) => match real_power(p.band, f64::from(p.u_edge)) {
+                Power::RealNear => (3, 0),
+                _ => (2, 0),
+            },
+            Power::Real => (2, 0),
+            Power::RealNear => (3, 0),
         };
         GpuProfile {
             u_edge: p.u_edge,
