@@ -35,86 +35,9 @@ pub const SWEEP_LIGHTS: usize = 6000;
 pub const MIN_POINTS_PER_LIGHT: usize = 100;
 pub const MAX_POINTS_PER_LIGHT: usize = 220;
 
-// ---------------------------------------------------------------------------
-// A small seeded PRNG (SplitMix64), so every run draws the same samples.
-
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1), 53 random bits.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Log-uniform in [lo, hi], both positive.
-    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    pub fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-
-    pub fn sign(&mut self) -> f64 {
-        if self.chance(0.5) {
-            1.0
-        } else {
-            -1.0
-        }
-    }
-
-    pub fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[self.below(items.len())]
-    }
-
-    /// A uniformly distributed unit vector.
-    pub fn unit_vector(&mut self) -> [f64; 3] {
-        loop {
-            let v = [
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            ];
-            let n2 = dot(v, v);
-            if n2 > 1e-4 && n2 <= 1.0 {
-                return v.map(|c| c / n2.sqrt());
-            }
-        }
-    }
-
-    /// A uniformly distributed unit vector, as `tests/cylinder_fade.rs`
-    /// draws it (a different acceptance test and normalisation from
-    /// [`Rng::unit_vector`], kept so that its draws stay the same).
-    pub fn direction(&mut self) -> [f64; 3] {
-        loop {
-            let v = [0, 1, 2].map(|_| self.uniform(-1.0, 1.0));
-            let n = norm(v);
-            if n > 0.1 && n <= 1.0 {
-                return v.map(|c| c / n);
-            }
-        }
-    }
-}
+#[path = "rng.rs"]
+mod rng;
+pub use rng::Rng;
 
 // ---------------------------------------------------------------------------
 // Small f64 vector helpers.
