@@ -21,27 +21,19 @@ pub(crate) const EXP2_FLUSH: f64 = -64.0;
 /// vector register spilled around it.
 const EXP2_FLUSH_VALUE: f64 = 5.421_010_862_427_522e-20;
 
-/// The polynomial tables of one accuracy tier.
-#[derive(Clone, Copy)]
-pub(crate) struct PowTables {
-    exp2: &'static [f64],
-    log2_atanh: &'static [f64],
-    log2_direct: &'static [f64],
-    asin: &'static [f64],
-}
-
-impl PowTables {
-    /// The tables for `R` at the given tier.
-    #[inline(always)]
-    pub(crate) fn new<R: KernelReal>(fast: bool) -> Self {
-        let pick =
-            |(precise, quick): (&'static [f64], &'static [f64])| if fast { quick } else { precise };
-        PowTables {
-            exp2: pick(R::EXP2),
-            log2_atanh: pick(R::LOG2_ATANH),
-            log2_direct: pick(R::LOG2_DIRECT),
-            asin: pick(R::ASIN),
-        }
+/// The table of accuracy tier `FAST` from a `KernelReal` pair `(precise,
+/// fast)`. The tier is a compile-time constant of every kernel, so each
+/// polynomial sees its table as a constant and unrolls with the
+/// coefficients as immediates. (Carried as a run-time value in the
+/// kernels' structs, the tables became values that LLVM lost track of in
+/// the larger kernels: it then ran each polynomial as a loop over memory,
+/// 15 to 30% slower on AVX2.)
+#[inline(always)]
+fn tier<const FAST: bool>((precise, fast): (&'static [f64], &'static [f64])) -> &'static [f64] {
+    if FAST {
+        fast
+    } else {
+        precise
     }
 }
 
@@ -141,7 +133,7 @@ const MAX_PAIRS: usize = 10;
 /// `2^EXP2_FLUSH` give about `EXP2_FLUSH` (the caller multiplies by `t > 0`
 /// and flushes).
 #[inline(always)]
-pub(crate) fn log2_one_minus<V: Lanes>(v: V, tables: &PowTables) -> V {
+pub(crate) fn log2_one_minus<V: Lanes, const FAST: bool>(v: V) -> V {
     let one = V::splat(V::Real::ONE);
     let y = (one - v).max(V::splat(V::Real::from_f64(EXP2_FLUSH_VALUE)));
     // y = fl(1 − v) misses `lost`, which is exact (both subtractions are
@@ -150,7 +142,7 @@ pub(crate) fn log2_one_minus<V: Lanes>(v: V, tables: &PowTables) -> V {
     let lost = (one - y) - v;
     let correction = lost * (V::splat(V::Real::from_f64(2.0)) - y);
 
-    let (e, log2_m) = log2_parts(y, tables);
+    let (e, log2_m) = log2_parts::<V, FAST>(y);
     let log2_y = e + log2_m;
     correction.mul_add(
         V::splat(V::Real::from_f64(core::f64::consts::LOG2_E)),
@@ -163,7 +155,7 @@ pub(crate) fn log2_one_minus<V: Lanes>(v: V, tables: &PowTables) -> V {
 /// and `|log2 m| <= 1/2`. Callers that add more integers to `e` (a scale
 /// taken out of `y` beforehand) do so exactly, before the parts meet.
 #[inline(always)]
-pub(crate) fn log2_parts<V: Lanes>(y: V, tables: &PowTables) -> (V, V) {
+pub(crate) fn log2_parts<V: Lanes, const FAST: bool>(y: V) -> (V, V) {
     let one = V::splat(V::Real::ONE);
     // s = (m − 1)/(m + 1) is small for m in [√½, √2): |s| <= 3 − 2√2.
     let mantissa = y.mantissa();
@@ -172,7 +164,7 @@ pub(crate) fn log2_parts<V: Lanes>(y: V, tables: &PowTables) -> (V, V) {
     let m = V::select(big, mantissa * V::splat(V::Real::from_f64(0.5)), mantissa);
     let e = V::select(big, exponent + one, exponent);
     let s = (m - one) / (m + one);
-    (e, s * polynomial(s * s, tables.log2_atanh))
+    (e, s * polynomial(s * s, tier::<FAST>(V::Real::LOG2_ATANH)))
 }
 
 /// `2^(hi + lo)` for any `hi` and `lo`, clamped to
@@ -185,7 +177,7 @@ pub(crate) fn log2_parts<V: Lanes>(y: V, tables: &PowTables) -> (V, V) {
 /// Rounding `hi + lo` first would cost `|hi + lo| · 2^-24` relative error
 /// in `f32`, up to `2^-18.5` at the ends of the range.
 #[inline(always)]
-pub(crate) fn exp2_split<V: Lanes>(hi: V, lo: V, tables: &PowTables) -> V {
+pub(crate) fn exp2_split<V: Lanes, const FAST: bool>(hi: V, lo: V) -> V {
     let low = V::splat(V::Real::from_f64(EXP2_FLUSH));
     let high = V::splat(V::Real::from_f64(-EXP2_FLUSH));
     let z = (hi + lo).max(low).min(high);
@@ -193,12 +185,12 @@ pub(crate) fn exp2_split<V: Lanes>(hi: V, lo: V, tables: &PowTables) -> V {
     let n = (z + magic) - magic;
     // Where z was clamped, r is too, so that n + r stays in the range.
     let r = ((hi - n) + lo).max(low - n).min(high - n);
-    polynomial(r, tables.exp2) * n.pow2i()
+    polynomial(r, tier::<FAST>(V::Real::EXP2)) * n.pow2i()
 }
 
 /// `2^z` for `z <= 0`, flushed to 0 below `2^EXP2_FLUSH`.
 #[inline(always)]
-pub(crate) fn exp2_nonpositive<V: Lanes>(z: V, tables: &PowTables) -> V {
+pub(crate) fn exp2_nonpositive<V: Lanes, const FAST: bool>(z: V) -> V {
     let flush = V::splat(V::Real::from_f64(EXP2_FLUSH));
     let zc = z.max(flush);
     // Round to nearest with the magic-number trick (|zc| <= 64 is far
@@ -206,14 +198,14 @@ pub(crate) fn exp2_nonpositive<V: Lanes>(z: V, tables: &PowTables) -> V {
     let magic = V::splat(V::Real::from_f64(1.5 * V::Real::ROUNDING_MAGIC));
     let n = (zc + magic) - magic;
     let r = zc - n;
-    let value = polynomial(r, tables.exp2) * n.pow2i();
+    let value = polynomial(r, tier::<FAST>(V::Real::EXP2)) * n.pow2i();
     V::select(flush.le(z), value, V::splat(V::Real::ZERO))
 }
 
 /// `(1 − v)^t` for `v` in `[0, 1)` and `t > 0`.
 #[inline(always)]
-pub(crate) fn pow_one_minus<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
-    exp2_nonpositive(t * log2_one_minus(v, tables), tables)
+pub(crate) fn pow_one_minus<V: Lanes, const FAST: bool>(v: V, t: V) -> V {
+    exp2_nonpositive::<V, FAST>(t * log2_one_minus::<V, FAST>(v))
 }
 
 /// Where the direct form of `log2(1 − v)` holds: `v` up to this (cones up
@@ -225,11 +217,11 @@ pub(crate) const DIRECT_V_MAX: f64 = 0.5;
 /// division and no rounding of `1 − v` (lanes beyond the interval get a
 /// finite value of no accuracy, for the caller to discard).
 #[inline(always)]
-pub(crate) fn pow_one_minus_near<V: Lanes>(v: V, t: V, tables: &PowTables) -> V {
+pub(crate) fn pow_one_minus_near<V: Lanes, const FAST: bool>(v: V, t: V) -> V {
     let v = v.min(V::splat(V::Real::from_f64(DIRECT_V_MAX)));
     // −t is the same in every chunk, so the loop does not recompute it.
     let minus_t = V::splat(V::Real::ZERO) - t;
-    exp2_nonpositive(minus_t * v * polynomial(v, tables.log2_direct), tables)
+    exp2_nonpositive::<V, FAST>(minus_t * v * polynomial(v, tier::<FAST>(V::Real::LOG2_DIRECT)))
 }
 
 /// The angle θ (radians) whose versine `1 − cos θ` is `u`, for `u` in
@@ -237,17 +229,15 @@ pub(crate) fn pow_one_minus_near<V: Lanes>(v: V, t: V, tables: &PowTables) -> V 
 /// arcsine by one polynomial in `u/2`, so that narrow angles keep their
 /// relative precision.
 #[inline(always)]
-pub(crate) fn angle_from_versine<V: Lanes>(u: V, tables: &PowTables) -> V {
+pub(crate) fn angle_from_versine<V: Lanes, const FAST: bool>(u: V) -> V {
     let y = u.min(V::splat(V::Real::ONE)) * V::splat(V::Real::from_f64(0.5));
     let x = y.sqrt();
-    (x + x) * polynomial(y, tables.asin)
+    (x + x) * polynomial(y, tier::<FAST>(V::Real::ASIN))
 }
 
 #[cfg(test)]
 mod tests {
-    use super::{
-        pow_one_minus, pow_one_minus_near, PowTables, DIRECT_V_MAX, EXP2_FLUSH, EXP2_FLUSH_VALUE,
-    };
+    use super::{pow_one_minus, pow_one_minus_near, DIRECT_V_MAX, EXP2_FLUSH, EXP2_FLUSH_VALUE};
 
     #[test]
     fn flush_value_is_two_to_the_flush_exponent() {
@@ -260,36 +250,34 @@ mod tests {
     /// `2^-12` (fast) and `2^-44` (f64 precise).
     #[test]
     fn direct_form_matches_pow() {
+        direct_form_matches_pow_at::<false>(2f64.powi(-21), 2f64.powi(-46));
+        direct_form_matches_pow_at::<true>(2f64.powi(-14), 2f64.powi(-14));
+    }
+
+    fn direct_form_matches_pow_at<const FAST: bool>(bound32: f64, bound64: f64) {
         const N: u32 = 20_000;
         for t in [0.25, 1.5, 7.3, 33.3, 100.5, 1000.5] {
             for i in 0..=N {
                 let v = DIRECT_V_MAX * f64::from(i) / f64::from(N);
                 let v32 = v as f32;
-                for (fast, bound32, bound64) in [
-                    (false, 2f64.powi(-21), 2f64.powi(-46)),
-                    (true, 2f64.powi(-14), 2f64.powi(-14)),
-                ] {
-                    let exact = libm::exp(f64::from(t as f32) * libm::log1p(-f64::from(v32)));
-                    let tables = PowTables::new::<f32>(fast);
-                    let near = f64::from(pow_one_minus_near(v32, t as f32, &tables));
-                    let general = f64::from(pow_one_minus(v32, t as f32, &tables));
-                    assert!(
-                        (near - exact).abs() <= bound32,
-                        "f32 fast={fast} v={v32} t={t}: {near} vs {exact}"
-                    );
-                    assert!(
-                        (near - general).abs() <= 2.0 * bound32,
-                        "f32 fast={fast} v={v32} t={t}: {near} vs general {general}"
-                    );
+                let exact = libm::exp(f64::from(t as f32) * libm::log1p(-f64::from(v32)));
+                let near = f64::from(pow_one_minus_near::<f32, FAST>(v32, t as f32));
+                let general = f64::from(pow_one_minus::<f32, FAST>(v32, t as f32));
+                assert!(
+                    (near - exact).abs() <= bound32,
+                    "f32 fast={FAST} v={v32} t={t}: {near} vs {exact}"
+                );
+                assert!(
+                    (near - general).abs() <= 2.0 * bound32,
+                    "f32 fast={FAST} v={v32} t={t}: {near} vs general {general}"
+                );
 
-                    let exact = libm::exp(t * libm::log1p(-v));
-                    let tables = PowTables::new::<f64>(fast);
-                    let near = pow_one_minus_near(v, t, &tables);
-                    assert!(
-                        (near - exact).abs() <= bound64,
-                        "f64 fast={fast} v={v} t={t}: {near} vs {exact}"
-                    );
-                }
+                let exact = libm::exp(t * libm::log1p(-v));
+                let near = pow_one_minus_near::<f64, FAST>(v, t);
+                assert!(
+                    (near - exact).abs() <= bound64,
+                    "f64 fast={FAST} v={v} t={t}: {near} vs {exact}"
+                );
             }
         }
     }

@@ -16,27 +16,27 @@ pub(crate) struct CosBatch<'a, V: Lanes> {
 /// The attenuation for cosines `c`: 0 for `c <= 0` (and NaN); cosines
 /// above 1 count as 1.
 #[inline(always)]
-pub(crate) fn spot_at_cosines<V: Lanes, const BAND: u8, const POWER: u8>(
+pub(crate) fn spot_at_cosines<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool>(
     p: &ProfileLanes<V>,
     c: V,
 ) -> V {
     let zero = V::splat(V::Real::ZERO);
     let one = V::splat(V::Real::ONE);
     let u = one - c.min(one);
-    V::select(zero.lt(c), shade::<V, BAND, POWER>(p, u), zero)
+    V::select(zero.lt(c), shade::<V, BAND, POWER, FAST>(p, u), zero)
 }
 
 impl<V: Lanes> WithProfile for CosBatch<'_, V> {
     type Output = ();
     #[inline(always)]
     fn run<const BAND: u8, const POWER: u8, const FAST: bool>(self) {
-        let p = ProfileLanes::<V>::new(self.profile, FAST);
+        let p = ProfileLanes::<V>::new(self.profile);
         let w = V::WIDTH;
         let n = self.out.len();
         let full = n - n % w;
         let mut i = 0;
         while i < full {
-            spot_at_cosines::<V, BAND, POWER>(&p, V::load(&self.cos[i..]))
+            spot_at_cosines::<V, BAND, POWER, FAST>(&p, V::load(&self.cos[i..]))
                 .store(&mut self.out[i..]);
             i += w;
         }
@@ -44,7 +44,7 @@ impl<V: Lanes> WithProfile for CosBatch<'_, V> {
             let rest = n - full;
             let mut buf = [V::Real::ZERO; MAX_WIDTH];
             buf[..rest].copy_from_slice(&self.cos[full..]);
-            spot_at_cosines::<V, BAND, POWER>(&p, V::load(&buf)).store(&mut buf);
+            spot_at_cosines::<V, BAND, POWER, FAST>(&p, V::load(&buf)).store(&mut buf);
             self.out[full..].copy_from_slice(&buf[..rest]);
         }
     }
@@ -60,7 +60,7 @@ impl<F: KernelReal + Lanes<Real = F>> WithProfile for ScalarCos<'_, F> {
     type Output = F;
     #[inline(always)]
     fn run<const BAND: u8, const POWER: u8, const FAST: bool>(self) -> F {
-        spot_at_cosines::<F, BAND, POWER>(&ProfileLanes::new(self.profile, FAST), self.cos)
+        spot_at_cosines::<F, BAND, POWER, FAST>(&ProfileLanes::new(self.profile), self.cos)
     }
 }
 

@@ -27,7 +27,7 @@ struct CylinderLanes<V> {
 
 impl<V: Lanes> CylinderLanes<V> {
     #[inline(always)]
-    fn new(m: &CylinderModel<V::Real>, fast: bool) -> Self {
+    fn new(m: &CylinderModel<V::Real>) -> Self {
         CylinderLanes {
             location: m.location.map(V::splat),
             axis: m.axis.map(V::splat),
@@ -35,8 +35,8 @@ impl<V: Lanes> CylinderLanes<V> {
             inv_falloff: V::splat(m.inv_falloff),
             min_dist2: V::splat(m.min_dist2),
             max_dist2: V::splat(m.max_dist2),
-            profile: ProfileLanes::new(&m.profile, fast),
-            fade: FadeLanes::new(&m.fade, fast),
+            profile: ProfileLanes::new(&m.profile),
+            fade: FadeLanes::new(&m.fade),
         }
     }
 }
@@ -44,21 +44,21 @@ impl<V: Lanes> CylinderLanes<V> {
 /// The profile at `u` for points in front of the light and within the
 /// falloff, times the fade at the axial distance `k · 2^shift`.
 #[inline(always)]
-fn cylinder_shade<V: Lanes, const BAND: u8, const POWER: u8>(
+fn cylinder_shade<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool>(
     c: &CylinderLanes<V>,
     u: V,
     k: V,
     shift: V,
 ) -> V {
     c.fade
-        .apply(shade::<V, BAND, POWER>(&c.profile, u), || k, shift)
+        .apply::<FAST>(shade::<V, BAND, POWER, FAST>(&c.profile, u), || k, shift)
 }
 
 /// Attenuation for offsets `d` from the light, and the bits of the lanes
 /// whose squared distance is outside the model's safe range, which
 /// [`cylinder_robust`] redoes.
 #[inline(always)]
-fn cylinder_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
+fn cylinder_at_offsets<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool>(
     c: &CylinderLanes<V>,
     d: [V; 3],
 ) -> (V, u64) {
@@ -72,7 +72,7 @@ fn cylinder_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
         return (zero, slow);
     }
     let u = perp2.sqrt() * c.inv_falloff;
-    let a = cylinder_shade::<V, BAND, POWER>(c, u, k, zero);
+    let a = cylinder_shade::<V, BAND, POWER, FAST>(c, u, k, zero);
     (V::select(lit, a, zero), slow)
 }
 
@@ -104,13 +104,13 @@ fn cylinder_robust<const BAND: u8, const POWER: u8, const FAST: bool>(
     if u >= 1.0 {
         return 0.0;
     }
-    let lanes = CylinderLanes::<f64>::new(exact, FAST);
-    cylinder_shade::<f64, BAND, POWER>(&lanes, u, k, f64::from(shift))
+    let lanes = CylinderLanes::<f64>::new(exact);
+    cylinder_shade::<f64, BAND, POWER, FAST>(&lanes, u, k, f64::from(shift))
 }
 
 light_kernel! {
     CylinderModel, CylinderLanes;
-    at_offsets |lanes, d| cylinder_at_offsets::<V, BAND, POWER>(lanes, d);
+    at_offsets |lanes, d| cylinder_at_offsets::<V, BAND, POWER, FAST>(lanes, d);
     robust |exact, point| cylinder_robust::<BAND, POWER, FAST>(exact, point);
     dispatch |model, job| dispatch(model.profile.band, model.profile.power, model.fast, job);
 }

@@ -6,7 +6,7 @@
 //! fade's kind there, so a light without fade does no fade work.
 
 use crate::batch::lanes::Lanes;
-use crate::curves::pow::{exp2_split, log2_parts, PowTables};
+use crate::curves::pow::{exp2_split, log2_parts};
 use crate::models::fade::{FadeKind, FadeModel};
 use crate::models::peer::{DistanceModel, InverseKind, Window};
 use crate::real::{KernelReal, Real};
@@ -33,12 +33,11 @@ pub(crate) struct FadeLanes<V> {
     /// point by far less than any tolerance, and the factor is then within
     /// rounding of its value at 0.)
     min_normal: V,
-    tables: PowTables,
 }
 
 impl<V: Lanes> FadeLanes<V> {
     #[inline(always)]
-    pub(crate) fn new(m: &FadeModel<V::Real>, fast: bool) -> Self {
+    pub(crate) fn new(m: &FadeModel<V::Real>) -> Self {
         let min_normal = smallest_normal(V::Real::EXPONENT_BIAS);
         FadeLanes {
             kind: m.kind,
@@ -48,7 +47,6 @@ impl<V: Lanes> FadeLanes<V> {
             power_hi: V::splat(m.power_hi),
             power_lo: V::splat(m.power_lo),
             min_normal: V::splat(V::Real::from_f64(min_normal)),
-            tables: PowTables::new::<V::Real>(fast),
         }
     }
 
@@ -56,28 +54,46 @@ impl<V: Lanes> FadeLanes<V> {
     /// (`shift` an integer, 0 but on the robust paths, which scale their
     /// points). Without fade, `a` itself, and `dist` is never called.
     #[inline(always)]
-    pub(crate) fn apply(&self, a: V, dist: impl FnOnce() -> V, shift: V) -> V {
+    pub(crate) fn apply<const FAST: bool>(&self, a: V, dist: impl FnOnce() -> V, shift: V) -> V {
         match self.kind {
             FadeKind::None => a,
             FadeKind::Classic => {
                 let y = (dist() / self.d0_significand).max(self.min_normal);
-                let p = self.power_of(y, shift + self.exponent_offset);
+                let p = self.power_of::<FAST>(y, shift + self.exponent_offset);
                 // 2a is exact, and at D == D0 (p == 1) so is the quotient.
                 (a + a) / (V::splat(V::Real::ONE) + p)
             }
-            FadeKind::InversePower => a * self.power_of(dist().max(self.min_normal), shift),
+            FadeKind::InversePower => a * self.power_of::<FAST>(dist().max(self.min_normal), shift),
         }
     }
 
     /// `2^(power · log2(y · 2^extra))`, clamped to `[2^-64, 2^64]`, for
     /// positive normal `y` and an integer `extra`.
     #[inline(always)]
-    fn power_of(&self, y: V, extra: V) -> V {
-        let (e, log2_m) = log2_parts(y, &self.tables);
+    fn power_of<const FAST: bool>(&self, y: V, extra: V) -> V {
+        let (e, log2_m) = log2_parts::<V, FAST>(y);
         // Exact: small integers.
         let e = e + extra;
         let lo = self.power_lo.mul_add(e, self.power * log2_m);
-        exp2_split(self.power_hi * e, lo, &self.tables)
+        exp2_split::<V, FAST>(self.power_hi * e, lo)
+    }
+}
+
+/// The factor of the distance a spot kernel multiplies its profile by:
+/// POV-Ray's fade ([`FadeLanes`]) or another renderer's law
+/// ([`DistanceLanes`]).
+pub(crate) trait DistanceFactor<V: Lanes>: Copy {
+    /// `a` times the factor at the distance `dist · 2^shift` (squared:
+    /// `dist2 · 4^shift`). `shift` is `None` on the fast path; the robust
+    /// paths, which scale their points, pass it.
+    fn apply<const FAST: bool>(&self, a: V, dist: V, dist2: V, shift: Option<V>) -> V;
+}
+
+impl<V: Lanes> DistanceFactor<V> for FadeLanes<V> {
+    #[inline(always)]
+    fn apply<const FAST: bool>(&self, a: V, dist: V, _: V, shift: Option<V>) -> V {
+        let shift = shift.unwrap_or(V::splat(V::Real::ZERO));
+        FadeLanes::apply::<FAST>(self, a, || dist, shift)
     }
 }
 
@@ -94,22 +110,22 @@ pub(crate) struct DistanceLanes<V> {
 
 impl<V: Lanes> DistanceLanes<V> {
     #[inline(always)]
-    pub(crate) fn new(m: &DistanceModel<V::Real>, fast: bool) -> Self {
+    pub(crate) fn new(m: &DistanceModel<V::Real>) -> Self {
         DistanceLanes {
             inverse: m.inverse,
             window: m.window,
             floor: V::splat(m.floor),
             inv_range2: V::splat(m.inv_range2),
-            power: FadeLanes::new(&m.power, fast),
+            power: FadeLanes::new(&m.power),
         }
     }
+}
 
-    /// `a` times the distance factor at the distance `dist · 2^shift`
-    /// (squared: `dist2 · 4^shift`). `shift` is `None` on the fast path;
-    /// the robust paths, which scale their points, pass it. Without a
-    /// distance factor, `a` itself.
+impl<V: Lanes> DistanceFactor<V> for DistanceLanes<V> {
+    /// Without a distance factor (a renderer with neither inverse law nor
+    /// window), `a` itself.
     #[inline(always)]
-    pub(crate) fn apply(&self, a: V, dist: V, dist2: V, shift: Option<V>) -> V {
+    fn apply<const FAST: bool>(&self, a: V, dist: V, dist2: V, shift: Option<V>) -> V {
         if self.inverse == InverseKind::None && self.window == Window::None {
             return a;
         }
@@ -145,7 +161,9 @@ impl<V: Lanes> DistanceLanes<V> {
             InverseKind::SquarePlusOne => a / (d2 + one),
             InverseKind::Linear => a / d.max(self.floor),
             InverseKind::Power => {
-                let f = self.power.apply(one, || dist, shift.unwrap_or(zero));
+                let f = self
+                    .power
+                    .apply::<FAST>(one, || dist, shift.unwrap_or(zero));
                 a * f.min(self.floor)
             }
         }

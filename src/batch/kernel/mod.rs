@@ -35,7 +35,7 @@ use super::lanes::powi_chain;
 use super::lanes::Lanes;
 use super::{BatchReal, Kernel, LaneJob};
 use crate::curves::pow::{
-    angle_from_versine, exp2_nonpositive, log2_parts, pow_one_minus, pow_one_minus_near, PowTables,
+    angle_from_versine, exp2_nonpositive, log2_parts, pow_one_minus, pow_one_minus_near,
 };
 use crate::models::peer::{ConeModel, Shape};
 use crate::models::profile::{Band, Power, Profile};
@@ -141,12 +141,11 @@ pub(crate) struct ProfileLanes<V> {
     /// [`BAND_RIM`]'s floor on the rim.
     rim_floor: V,
     int_power: u32,
-    tables: PowTables,
 }
 
 impl<V: Lanes> ProfileLanes<V> {
     #[inline(always)]
-    pub(crate) fn new(p: &Profile<V::Real>, fast: bool) -> Self {
+    pub(crate) fn new(p: &Profile<V::Real>) -> Self {
         ProfileLanes {
             u_edge: V::splat(p.u_edge),
             inv_width: V::splat(p.inv_width),
@@ -157,14 +156,13 @@ impl<V: Lanes> ProfileLanes<V> {
                 Power::Int(n) => n,
                 _ => 0,
             },
-            tables: PowTables::new::<V::Real>(fast),
         }
     }
 
     /// Another renderer's cone: its edge and ramp in the band's place, and
     /// [`BAND_RIM`]'s exponent in the tightness's.
     #[inline(always)]
-    pub(crate) fn cone(c: &ConeModel<V::Real>, fast: bool) -> Self {
+    pub(crate) fn cone(c: &ConeModel<V::Real>) -> Self {
         ProfileLanes {
             u_edge: V::splat(c.edge),
             inv_width: V::splat(c.inv_width),
@@ -172,14 +170,16 @@ impl<V: Lanes> ProfileLanes<V> {
             int_u_max: V::splat(V::Real::ONE),
             rim_floor: V::splat(c.rim_floor),
             int_power: c.int_exponent,
-            tables: PowTables::new::<V::Real>(fast),
         }
     }
 }
 
-/// `(1 − u)^t · band(u)` for `u >= 0`.
+/// `(1 − u)^t · band(u)` for `u >= 0`, at tier `FAST`.
 #[inline(always)]
-pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<V>, u: V) -> V {
+pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8, const FAST: bool>(
+    p: &ProfileLanes<V>,
+    u: V,
+) -> V {
     let zero = V::splat(V::Real::ZERO);
     let one = V::splat(V::Real::ONE);
     // The ramp in [0, 1] (NaN goes to 0).
@@ -201,7 +201,7 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
             let s2 = s * s;
             s2 * s2
         }
-        BAND_ANGLE => ramp(angle_from_versine(u, &p.tables)),
+        BAND_ANGLE => ramp(angle_from_versine::<V, FAST>(u)),
         BAND_RIM => {
             // 1 − rim^k with the rim u / u_edge (that is 1 − s, without
             // its cancellation near the axis) floored as Godot floors it; a
@@ -212,8 +212,8 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
             let power = if p.int_power != 0 {
                 powi_chain(rim, p.int_power)
             } else {
-                let (e, log2_m) = log2_parts(rim, &p.tables);
-                exp2_nonpositive(p.tightness * e + p.tightness * log2_m, &p.tables)
+                let (e, log2_m) = log2_parts::<V, FAST>(rim);
+                exp2_nonpositive::<V, FAST>(p.tightness * e + p.tightness * log2_m)
             };
             one - power
         }
@@ -225,8 +225,8 @@ pub(crate) fn shade<V: Lanes, const BAND: u8, const POWER: u8>(p: &ProfileLanes<
             let chain = u.min(p.int_u_max).pow_one_minus_int(p.int_power);
             V::select(within, chain, zero)
         }
-        POWER_REAL => pow_one_minus(u.min(one), p.tightness, &p.tables),
-        POWER_REAL_NEAR => pow_one_minus_near(u, p.tightness, &p.tables),
+        POWER_REAL => pow_one_minus::<V, FAST>(u.min(one), p.tightness),
+        POWER_REAL_NEAR => pow_one_minus_near::<V, FAST>(u, p.tightness),
         // POWER_INVERSE: the spotlight's kernel divides by cos θ itself,
         // from k / |d| (1 − u would cancel next to 90°).
         _ => one,
@@ -323,7 +323,7 @@ pub(crate) trait LightKernel {
 
 /// Implements [`LightKernel`] for a light model `$Model<F>`, with a chunk
 /// evaluator that holds the model's constants broadcast to lanes
-/// (`$Lanes<V>`, built by `$Lanes::new(&model, FAST)` and holding the
+/// (`$Lanes<V>`, built by `$Lanes::new(&model)` and holding the
 /// `location`) and the `f64` model for the robust path. The three
 /// expressions may use the shape's constants `V`, `BAND`, `POWER` and
 /// `FAST`: `at_offsets` evaluates a chunk of offsets `d` with `lanes`,
@@ -375,7 +375,7 @@ macro_rules! light_kernel {
                 exact: &'a $Model<f64>,
             ) -> impl $crate::batch::kernel::Chunk<V> {
                 ShapedChunk::<V, BAND, POWER, FAST> {
-                    lanes: $Lanes::new(self, FAST),
+                    lanes: $Lanes::new(self),
                     exact,
                 }
             }

@@ -4,14 +4,13 @@
 //! `u = |d × a|² / (|d| (|d| + k))` (that is, `sin²θ / (1 + cos θ)`, with no
 //! cancellation anywhere), then the shared profile and the fade at `|d|`.
 
-use super::fade::{DistanceLanes, FadeLanes};
+use super::fade::{DistanceFactor, FadeLanes};
 use super::POWER_INVERSE;
 use super::{
     axial_geometry, dispatch, light_kernel, perpendicular2, shade, AxialGeometry, ProfileLanes,
     WithProfile,
 };
 use crate::batch::lanes::Lanes;
-use crate::models::peer::DistanceModel;
 use crate::models::spot::SpotModel;
 use crate::models::vector::scaled_offset;
 use crate::real::{KernelReal, Real};
@@ -22,9 +21,10 @@ const COS_FLOOR: f64 = 2.328_306_436_538_696_3e-10;
 
 /// A spotlight's constants, broadcast to every lane once per call. Other
 /// renderers' spot lights (`peer.rs`) run the same kernel with their cone
-/// in the profile's place and their distance factor in the fade's.
+/// in the profile's place and their distance factor `D` in place of
+/// POV-Ray's fade: each kernel compiles only its own.
 #[derive(Clone, Copy)]
-pub(super) struct SpotLanes<V> {
+pub(super) struct SpotLanes<V, D = FadeLanes<V>> {
     pub(super) location: [V; 3],
     axis: [V; 3],
     lit_sin2: V,
@@ -32,22 +32,22 @@ pub(super) struct SpotLanes<V> {
     min_dist2: V,
     max_dist2: V,
     profile: ProfileLanes<V>,
-    fade: FadeLanes<V>,
-    distance: DistanceLanes<V>,
+    distance: D,
 }
 
 impl<V: Lanes> SpotLanes<V> {
     #[inline(always)]
-    fn new(m: &SpotModel<V::Real>, fast: bool) -> Self {
+    fn new(m: &SpotModel<V::Real>) -> Self {
         Self::with(
             [m.location, m.axis],
             [m.lit_sin2, m.lit_cos2],
-            ProfileLanes::new(&m.profile, fast),
-            FadeLanes::new(&m.fade, fast),
-            DistanceLanes::new(&DistanceModel::none(), fast),
+            ProfileLanes::new(&m.profile),
+            FadeLanes::new(&m.fade),
         )
     }
+}
 
+impl<V: Lanes, D: DistanceFactor<V>> SpotLanes<V, D> {
     /// The lanes of a light at `location` with unit `axis`, the early-out
     /// constants `lit` (`[lit_sin2, lit_cos2]`), a profile and the factors
     /// of the distance.
@@ -56,8 +56,7 @@ impl<V: Lanes> SpotLanes<V> {
         [location, axis]: [[V::Real; 3]; 2],
         [lit_sin2, lit_cos2]: [V::Real; 2],
         profile: ProfileLanes<V>,
-        fade: FadeLanes<V>,
-        distance: DistanceLanes<V>,
+        distance: D,
     ) -> Self {
         SpotLanes {
             location: location.map(V::splat),
@@ -67,7 +66,6 @@ impl<V: Lanes> SpotLanes<V> {
             min_dist2: V::splat(V::Real::from_f64(V::Real::MIN_SAFE_DIST2)),
             max_dist2: V::splat(V::Real::from_f64(V::Real::MAX_SAFE_DIST2)),
             profile,
-            fade,
             distance,
         }
     }
@@ -79,8 +77,14 @@ impl<V: Lanes> SpotLanes<V> {
 /// subnormal, huge, infinite or NaN): those lanes must be redone by
 /// [`spot_robust`].
 #[inline(always)]
-pub(super) fn spot_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
-    s: &SpotLanes<V>,
+pub(super) fn spot_at_offsets<
+    V: Lanes,
+    D: DistanceFactor<V>,
+    const BAND: u8,
+    const POWER: u8,
+    const FAST: bool,
+>(
+    s: &SpotLanes<V, D>,
     d: [V; 3],
     shift: Option<V>,
 ) -> (V, u64) {
@@ -109,7 +113,7 @@ pub(super) fn spot_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
     }
     let dist = dist2.sqrt();
     let u = perp2 / (dist * (dist + k));
-    let a = shade::<V, BAND, POWER>(&s.profile, u);
+    let a = shade::<V, BAND, POWER, FAST>(&s.profile, u);
     // LuxCoreRender's 1 / cos θ, as |d| / k (exact where 1 − u would
     // cancel next to 90°), capped at 2^32 so that times any distance
     // factor (at most 2^64) it stays finite in f32.
@@ -119,8 +123,7 @@ pub(super) fn spot_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
     } else {
         a
     };
-    let a = s.fade.apply(a, || dist, shift.unwrap_or(zero));
-    let a = s.distance.apply(a, dist, dist2, shift);
+    let a = s.distance.apply::<FAST>(a, dist, dist2, shift);
     (V::select(lit, a, zero), slow)
 }
 
@@ -129,20 +132,27 @@ pub(super) fn spot_at_offsets<V: Lanes, const BAND: u8, const POWER: u8>(
 /// versine does not change; the fade is told the scale). Exactly 0 at the
 /// light's location and for non-finite points.
 #[cold]
-pub(super) fn spot_robust<const BAND: u8, const POWER: u8>(
-    lanes: &SpotLanes<f64>,
+pub(super) fn spot_robust<
+    D: DistanceFactor<f64>,
+    const BAND: u8,
+    const POWER: u8,
+    const FAST: bool,
+>(
+    lanes: &SpotLanes<f64, D>,
     point: [f64; 3],
 ) -> f64 {
     match scaled_offset(lanes.location, point) {
         None => 0.0,
-        Some((d, shift)) => spot_at_offsets::<f64, BAND, POWER>(lanes, d, Some(f64::from(shift))).0,
+        Some((d, shift)) => {
+            spot_at_offsets::<f64, D, BAND, POWER, FAST>(lanes, d, Some(f64::from(shift))).0
+        }
     }
 }
 
 light_kernel! {
     SpotModel, SpotLanes;
-    at_offsets |lanes, d| spot_at_offsets::<V, BAND, POWER>(lanes, d, None);
-    robust |exact, point| spot_robust::<BAND, POWER>(&SpotLanes::new(exact, FAST), point);
+    at_offsets |lanes, d| spot_at_offsets::<V, _, BAND, POWER, FAST>(lanes, d, None);
+    robust |exact, point| spot_robust::<_, BAND, POWER, FAST>(&SpotLanes::new(exact), point);
     dispatch |model, job| dispatch(model.profile.band, model.profile.power, model.fast, job);
 }
 
