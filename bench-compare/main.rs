@@ -12,8 +12,9 @@
 //! ratios head/base (below 1: head is faster), their spread (the lowest and
 //! highest round), and each side's best time per element.
 
+#[path = "../benches/common/floor.rs"]
+mod floor;
 #[path = "../tests/common/rng.rs"]
-#[allow(dead_code)]
 mod rng;
 
 use std::hint::black_box;
@@ -50,9 +51,11 @@ fn plane_points(n: usize) -> Soa {
     let mut rng = rng::Rng::new(SEED);
     let mut soa = Soa::default();
     for _ in 0..n {
-        soa.xs.push(rng.uniform(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32);
+        soa.xs
+            .push(rng.uniform(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32);
         soa.ys.push(0.0);
-        soa.zs.push(rng.uniform(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32);
+        soa.zs
+            .push(rng.uniform(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32);
     }
     soa
 }
@@ -156,7 +159,62 @@ macro_rules! suite {
                     .expect("a valid light");
                 v.push(batch("point/batch/fade".into(), point, plane.clone()));
                 compat(&mut v, &plane);
+                scene(&mut v);
                 v
+            }
+
+            /// `shade_points` over a 512 × 512 floor (in 16 × 16 tiles or
+            /// in scanline order) under `n` spot lights on a grid at
+            /// height 10 pointing down, each floor point reached by about
+            /// 4 of them (the stage of `benches/scene.rs`, with the
+            /// footprint from the grid's spacing alone), for `n` = 64 and
+            /// 16 384: the growth with `n` is the culling's looseness.
+            fn scene(v: &mut Vec<Bench>) {
+                use $side::{LightSet, SpotLight};
+                const SIDE: usize = 512;
+                const SIZE: f32 = 256.0;
+                for n in [64usize, 16384] {
+                    let grid = (n as f64).sqrt() as usize;
+                    let spacing = SIZE / grid as f32;
+                    let footprint = spacing * (4.0 / std::f32::consts::PI).sqrt();
+                    let falloff = (footprint / 10.0).atan().to_degrees();
+                    let mut set = LightSet::new();
+                    for j in 0..grid {
+                        for i in 0..grid {
+                            let (x, y) = ((i as f32 + 0.5) * spacing, (j as f32 + 0.5) * spacing);
+                            let mut b =
+                                SpotLight::builder(Vec3::new(x, y, 10.0), Vec3::new(x, y, 0.0))
+                                    .radius(0.5 * falloff)
+                                    .falloff(falloff)
+                                    .tightness(if (i + j) % 2 == 0 { 0.0 } else { 7.3 });
+                            if j % 2 == 0 {
+                                b = b.fade(10.0, 2.0);
+                            }
+                            set.push(b.build().expect("a valid light"), Vec3::ONE)
+                                .expect("a valid colour");
+                        }
+                    }
+                    let set = std::rc::Rc::new(set);
+                    for (order, tile) in [("tiles", 16), ("scanlines", SIDE)] {
+                        let points: Vec<Vec3> =
+                            super::floor::floor_points(SIDE, tile, 0.0, SIZE / SIDE as f32)
+                                .into_iter()
+                                .map(Vec3::from_array)
+                                .collect();
+                        let normals = vec![Vec3::Z; points.len()];
+                        let mut out = vec![Vec3::ZERO; points.len()];
+                        let set = set.clone();
+                        v.push(Bench {
+                            name: format!("scene/{SIDE}/{order}/N{n}"),
+                            elements: points.len(),
+                            run: Box::new(move || {
+                                set.shade_points(black_box(&points), &normals, &mut out)
+                                    .expect("equal lengths");
+                                black_box(&out);
+                            }),
+                        });
+                    }
+                }
             }
 
             #[cfg(feature = "compat")]
@@ -166,8 +224,9 @@ macro_rules! suite {
                 let (inner, outer) = (PLANE_RADIUS, PLANE_FALLOFF);
                 let mitsuba = MitsubaSpot::new(l, Vec3::ZERO, outer, inner).expect("valid");
                 v.push(batch("compat/mitsuba".into(), mitsuba, plane.clone()));
-                let cycles = CyclesSpot::new(l, Vec3::ZERO, 2.0 * outer.to_radians(), 1.0 - inner / outer)
-                    .expect("valid");
+                let cycles =
+                    CyclesSpot::new(l, Vec3::ZERO, 2.0 * outer.to_radians(), 1.0 - inner / outer)
+                        .expect("valid");
                 v.push(batch("compat/cycles".into(), cycles, plane.clone()));
             }
 
@@ -256,7 +315,8 @@ fn main() {
         }
         let lo = ratios.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = ratios.iter().copied().fold(0.0, f64::max);
-        let per = |t: &[f64]| t.iter().copied().fold(f64::INFINITY, f64::min) * 1e9 / b.elements as f64;
+        let per =
+            |t: &[f64]| t.iter().copied().fold(f64::INFINITY, f64::min) * 1e9 / b.elements as f64;
         println!(
             "| {} | {:.3} | {:.3}–{:.3} | {:.3} | {:.3} |",
             b.name,

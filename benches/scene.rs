@@ -18,6 +18,9 @@
 //! - Lights per point: lights with a nonzero attenuation, averaged over
 //!   the floor.
 
+#[path = "common/floor.rs"]
+mod floor;
+
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -47,21 +50,16 @@ const STREAM_POINTS: usize = 4 << 20;
 /// The floor's points, tile by tile (16 × 16 points a tile, so that each
 /// run of 256 consecutive points is a square of floor).
 fn floor(side: usize, origin: f32, spacing: f32) -> Vec<Vec3> {
-    let mut points = Vec::with_capacity(side * side);
-    for ty in (0..side).step_by(TILE_SIDE) {
-        for tx in (0..side).step_by(TILE_SIDE) {
-            for y in ty..(ty + TILE_SIDE).min(side) {
-                for x in tx..(tx + TILE_SIDE).min(side) {
-                    points.push(Vec3::new(
-                        origin + (x as f32 + 0.5) * spacing,
-                        origin + (y as f32 + 0.5) * spacing,
-                        0.0,
-                    ));
-                }
-            }
-        }
-    }
-    points
+    floor_in_tiles(side, TILE_SIDE, origin, spacing)
+}
+
+/// The floor's points in tiles of `tile × tile` points (`tile == side`:
+/// scanline order).
+fn floor_in_tiles(side: usize, tile: usize, origin: f32, spacing: f32) -> Vec<Vec3> {
+    floor::floor_points(side, tile, origin, spacing)
+        .into_iter()
+        .map(Vec3::from_array)
+        .collect()
 }
 
 /// The stage: `n` spot lights on a square grid at height 10 pointing
@@ -262,6 +260,11 @@ fn main() {
     let points = floor(FLOOR, 0.0, spacing);
     let normals = vec![Vec3::Z; points.len()];
     let mut rows = Vec::new();
+    // `SPOTLIGHT_SCENE_GROWTH=1` measures only the growth with N.
+    if std::env::var_os("SPOTLIGHT_SCENE_GROWTH").is_some() {
+        growth();
+        return;
+    }
     // `SPOTLIGHT_SCENE_N=1024` measures one stage only (for profiling).
     if let Some(n) = std::env::var("SPOTLIGHT_SCENE_N")
         .ok()
@@ -325,9 +328,43 @@ fn main() {
     if let Some(p) = big.par_ratio {
         println!("- par_shade_points over shade_points at N = 16384: {p:.2}× (target >= 1.8×)");
     }
+    growth();
     build_cost();
     #[cfg(feature = "rayon")]
     stream();
+}
+
+/// How `shade_points`'s cost per point grows with the number of lights
+/// when each floor point is reached by the same number of them (the
+/// stage at N = 64 and N = 16 384): as the lights get narrower, more of
+/// those a tile touches light only a small part of it. On floors of
+/// 512² and 1024² points, in 16 × 16 tiles and in scanline order, the
+/// ratio of the ns per point at N = 16 384 to those at N = 64 (issue 18's
+/// target: at most 2×).
+fn growth() {
+    println!("| floor | order | ns per point, N = 64 | N = 16 384 | growth |");
+    println!("|---|---|---:|---:|---:|");
+    let stages = [stage(64), stage(16_384)];
+    for side in [512, 1024] {
+        let spacing = FLOOR_SIZE / side as f32;
+        for (order, tile) in [("16 × 16 tiles", TILE_SIDE), ("scanlines", side)] {
+            let points = floor_in_tiles(side, tile, 0.0, spacing);
+            let normals = vec![Vec3::Z; points.len()];
+            let mut out = vec![Vec3::ZERO; points.len()];
+            let ns = stages.each_ref().map(|set| {
+                set.shade_points(&points[..1], &normals[..1], &mut out[..1])
+                    .unwrap();
+                let t = fastest(|| set.shade_points(&points, &normals, &mut out).unwrap());
+                ns_per(t, points.len())
+            });
+            println!(
+                "| {side}² | {order} | {:.1} | {:.1} | {:.2}× |",
+                ns[0],
+                ns[1],
+                ns[1] / ns[0]
+            );
+        }
+    }
 }
 
 /// What building a set of 100 000 lights costs: the pushes (each works
