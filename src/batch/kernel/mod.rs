@@ -513,7 +513,7 @@ fn run_points<V: Lanes, C: Chunk<V>>(
         let (a, slow) = chunk.at_offsets(d);
         a.store(&mut out[i..]);
         if slow != 0 {
-            redo_slow_lanes(chunk, slow, i, xs, ys, zs, out);
+            redo_slow_lanes(&|p| chunk.robust(p), slow, i, [xs, ys, zs], out);
         }
         i += w;
     }
@@ -534,7 +534,7 @@ fn run_points<V: Lanes, C: Chunk<V>>(
         out[full..].copy_from_slice(&bo[..rest]);
         let slow = slow & (u64::MAX >> (64 - rest));
         if slow != 0 {
-            redo_slow_lanes(chunk, slow, full, xs, ys, zs, out);
+            redo_slow_lanes(&|p| chunk.robust(p), slow, full, [xs, ys, zs], out);
         }
     }
 }
@@ -546,22 +546,22 @@ fn run_points<V: Lanes, C: Chunk<V>>(
 /// needs made the loop spill the light's constants to the stack, about 8
 /// instructions per AVX2 chunk (measured with valgrind on the spotlight's
 /// batch). Only `f64` scalar code runs here, so it needs no target
-/// features.
+/// features; and it takes the robust path as a `dyn` call, so that it is
+/// compiled once per float type rather than once per kernel and shape
+/// (this path is cold: one indirect call per flagged point is nothing).
 #[cold]
 #[inline(never)]
-fn redo_slow_lanes<V: Lanes, C: Chunk<V>>(
-    chunk: &C,
+fn redo_slow_lanes<F: Real>(
+    robust: &dyn Fn([f64; 3]) -> f64,
     mut slow: u64,
     start: usize,
-    xs: &[V::Real],
-    ys: &[V::Real],
-    zs: &[V::Real],
-    out: &mut [V::Real],
+    [xs, ys, zs]: [&[F]; 3],
+    out: &mut [F],
 ) {
     while slow != 0 {
         let j = start + slow.trailing_zeros() as usize;
         let p = [xs[j].to_f64(), ys[j].to_f64(), zs[j].to_f64()];
-        out[j] = V::Real::from_f64(chunk.robust(p));
+        out[j] = F::from_f64(robust(p));
         slow &= slow - 1;
     }
 }
