@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPIR-V instruction counts per evaluation of the WGSL lights, against the
-# naive cosine-space formula: examples/shader_cost.rs (its doc comment
-# describes the method). Prints a Markdown table and the targets' verdicts.
+# naive cosine-space formula: gpu-tests/examples/shader_cost.rs (its doc
+# comment describes the method), run from the `gpu-tests/` workspace
+# member. Prints a Markdown table and the targets' verdicts.
 #
 # Needs spirv-opt and spirv-dis (SPIRV-Tools); installs Debian's or Ubuntu's
 # `spirv-tools` package with apt-get when spirv-opt is missing.
@@ -19,4 +20,4 @@ if ! command -v spirv-opt >/dev/null; then
     $sudo apt-get install -y -qq spirv-tools
 fi
 cd "$root"
-exec cargo run --quiet --example shader_cost -- "$@"
+exec cargo run --quiet -p spotlight-gpu-tests --example shader_cost -- "$@"

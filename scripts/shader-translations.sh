@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # Regenerate naga's translations of spotlight::shader::WGSL in
 # src/shaders/generated/ (GLSL 4.50, GLSL ES 3.00, HLSL, MSL), then
-# validate them. tests/shaders.rs fails while the committed files differ from
-# what the current WGSL and naga give: run this and commit the result.
+# validate them. gpu-tests/tests/shaders.rs fails while the committed files
+# differ from what the current WGSL and naga give: run this and commit the
+# result.
 #
 #   scripts/shader-translations.sh                # regenerate and validate
 #   scripts/shader-translations.sh --no-validate  # regenerate only
 #
-# The translation is examples/shader_translations.rs over
-# tests/common/translate.rs (naga, a dev-dependency). The validation compiles
-# each file the way a renderer uses it, after a `#version` line or before its
-# own entry point, with bindings of the three light structs and a main that
-# calls the three functions:
+# The translation is gpu-tests/examples/shader_translations.rs over
+# gpu-tests/tests/common/translate.rs (naga, a dev-dependency of the
+# `gpu-tests/` workspace member). The validation compiles each file the way
+# a renderer uses it, after a `#version` line or before its own entry point,
+# with bindings of the three light structs and a main that calls the three
+# functions:
 #   - GLSL 4.50 as a fragment and a compute shader, GLSL ES 3.00 as a fragment
 #     and a vertex shader (ES 3.00 has no compute shaders), by
 #     glslangValidator (Debian/Ubuntu: glslang-tools), with the std140 offsets
@@ -34,7 +36,7 @@ case "${1:-}" in
 esac
 
 cd "$root"
-cargo run --quiet --example shader_translations
+cargo run --quiet -p spotlight-gpu-tests --example shader_translations
 
 [ "$validate" = 1 ] || exit 0
 

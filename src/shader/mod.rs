@@ -29,31 +29,16 @@
 //!
 //! # Using it from wgpu
 //!
-//! ```no_run
-//! # fn demo(device: &wgpu::Device) {
-//! let shader = format!("{}\n{}", spotlight::shader::WGSL, r#"
-//!     @group(0) @binding(0) var<uniform> light: SpotLight;
-//!     @group(0) @binding(1) var<storage, read> points: array<vec4<f32>>;
-//!     @group(0) @binding(2) var<storage, read_write> out: array<f32>;
-//!     @compute @workgroup_size(64)
-//!     fn main(@builtin(global_invocation_id) id: vec3<u32>) {
-//!         if (id.x < arrayLength(&out)) {
-//!             out[id.x] = spot_intensity(light, points[id.x].xyz);
-//!         }
-//!     }
-//! "#);
-//! let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-//!     label: Some("lights"),
-//!     source: wgpu::ShaderSource::Wgsl(shader.into()),
-//! });
-//! # }
-//! ```
+// The example is compiled, but not by this crate's doctests: wgpu is not
+// one of its dependencies. `gpu-tests/src/lib.rs` runs it as a doctest of
+// that workspace member, which has wgpu.
+#![cfg_attr(not(doctest), doc = include_str!("wgpu.md"))]
 //!
 //! and the uniform's bytes are `light.gpu_params().to_bytes()`. (wgpu is
-//! only a dev-dependency of this crate, for this example and the tests.) With
-//! Bevy, register [`WGSL`] as a shader asset with a `#define_import_path
-//! spotlight` line in front and `#import spotlight::{SpotLight,
-//! spot_intensity}` it.
+//! not a dependency of this crate: this example and the shader tests are
+//! compiled in its `gpu-tests/` workspace member.) With Bevy, register
+//! [`WGSL`] as a shader asset with a `#define_import_path spotlight` line
+//! in front and `#import spotlight::{SpotLight, spot_intensity}` it.
 //!
 //! # Translations
 //!
@@ -373,11 +358,14 @@ impl PointLight {
 }
 
 #[cfg(test)]
+mod layout;
+
+#[cfg(test)]
 mod tests {
     use super::*;
 
     /// Each Rust struct's fields, with their offsets, in the order the
-    /// WGSL struct declares them, for comparison with naga's layout.
+    /// WGSL struct declares them, for comparison with the layout table.
     fn rust_layout(name: &str) -> (usize, std::vec::Vec<(&'static str, usize)>) {
         use core::mem::{offset_of, size_of};
         macro_rules! fields {
@@ -415,85 +403,17 @@ mod tests {
         }
     }
 
-    /// The WGSL structs' member names, offsets and sizes, as naga lays
-    /// them out, match the `#[repr(C)]` structs; and the module validates
-    /// with every struct in a uniform buffer (WGSL's uniform layout rules
-    /// are the stricter ones: 16-byte alignment of nested structs).
+    /// The `#[repr(C)]` structs' sizes and field offsets are the table of
+    /// `layout.rs`, which `gpu-tests/tests/shaders.rs` holds naga's layout
+    /// of the WGSL structs to: so the Rust and WGSL structs agree.
     #[test]
-    fn wgsl_structs_match_the_rust_structs() {
-        let module = naga::front::wgsl::parse_str(WGSL).expect("the WGSL parses");
-        let mut layouter = naga::proc::Layouter::default();
-        layouter.update(module.to_ctx()).unwrap();
-        let mut seen = 0;
-        for (handle, ty) in module.types.iter() {
-            let (Some(name), naga::TypeInner::Struct { members, span }) = (&ty.name, &ty.inner)
-            else {
-                continue;
-            };
-            if ![
-                "SpotlightProfile",
-                "SpotlightFade",
-                "SpotLight",
-                "CylinderLight",
-                "PointLight",
-            ]
-            .contains(&name.as_str())
-            {
-                continue;
-            }
-            seen += 1;
-            let (size, fields) = rust_layout(name);
-            assert_eq!(*span as usize, size, "{name}: size");
-            assert_eq!(layouter[handle].size as usize, size, "{name}: size");
-            assert_eq!(size % 16, 0, "{name}: whole 16-byte rows");
-            let wgsl: std::vec::Vec<(&str, usize)> = members
-                .iter()
-                .map(|m| (m.name.as_deref().unwrap(), m.offset as usize))
-                .collect();
-            assert_eq!(wgsl, fields, "{name}: members and offsets");
+    fn rust_structs_match_the_layout_table() {
+        for s in &layout::GPU_STRUCTS {
+            let (size, fields) = rust_layout(s.name);
+            assert_eq!(size, s.size, "{}: size", s.name);
+            assert_eq!(size % 16, 0, "{}: whole 16-byte rows", s.name);
+            assert_eq!(fields, s.members, "{}: members and offsets", s.name);
         }
-        assert_eq!(seen, 5, "every struct was compared");
-
-        // The same structs in uniform and storage buffers validate.
-        let uses = "
-            @group(0) @binding(0) var<uniform> u_spot: SpotLight;
-            @group(0) @binding(1) var<uniform> u_cylinder: CylinderLight;
-            @group(0) @binding(2) var<uniform> u_point: PointLight;
-            @group(0) @binding(3) var<storage, read> s_spots: array<SpotLight>;
-            @group(0) @binding(4) var<storage, read_write> out: array<f32>;
-            @compute @workgroup_size(1)
-            fn main() {
-                let p = vec3<f32>(1.0, 2.0, 3.0);
-                out[0] = spot_intensity(u_spot, p) + cylinder_intensity(u_cylinder, p)
-                    + point_intensity(u_point, p) + spot_intensity(s_spots[1], p);
-            }";
-        let source = std::format!("{WGSL}\n{uses}");
-        let module = naga::front::wgsl::parse_str(&source).expect("the WGSL parses");
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .expect("the module validates with its structs in uniform and storage buffers");
-    }
-
-    #[test]
-    #[cfg(feature = "std")]
-    fn the_light_set_walk_validates() {
-        let source = std::format!(
-            "{WGSL}\n{LIGHT_SET_WGSL}\n{}",
-            "@group(0) @binding(0) var<storage, read> spotlight_set: array<SpotlightSetEntry>;
-            @group(0) @binding(1) var<storage, read_write> out: array<vec4<f32>>;
-            @compute @workgroup_size(1)
-            fn main() { out[0] = vec4<f32>(light_set_shade(vec3<f32>(1.0), vec3<f32>(0.0, 1.0, 0.0)), 0.0); }"
-        );
-        let module = naga::front::wgsl::parse_str(&source).expect("the WGSL parses");
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .expect("the light set's walk validates");
     }
 
     #[test]

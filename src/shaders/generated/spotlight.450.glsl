@@ -4,8 +4,9 @@
 // 30.0.2.
 //
 // GENERATED: do not edit. Regenerate with scripts/shader-translations.sh
-// (which runs `cargo run --example shader_translations`); tests/shaders.rs
-// fails while this file differs from what the current WGSL and naga give.
+// (which runs `cargo run -p spotlight-gpu-tests --example
+// shader_translations`); gpu-tests/tests/shaders.rs fails while this file
+// differs from what the current WGSL and naga give.
 //
 // Use: insert this text right after your shader's `#version 450` line (by
 // concatenation or an #include-style preprocessor), in any stage. It declares

@@ -3,8 +3,9 @@
 // Shading Language (1.0 or later), translated by naga 30.0.2.
 //
 // GENERATED: do not edit. Regenerate with scripts/shader-translations.sh
-// (which runs `cargo run --example shader_translations`); tests/shaders.rs
-// fails while this file differs from what the current WGSL and naga give.
+// (which runs `cargo run -p spotlight-gpu-tests --example
+// shader_translations`); gpu-tests/tests/shaders.rs fails while this file
+// differs from what the current WGSL and naga give.
 //
 // Use: #include this file, or prepend it, in a Metal shader. It declares no
 // entry points; it includes <metal_stdlib> itself. The structs hold their vec3

@@ -1,10 +1,15 @@
 //! The shader module and its translations, without a GPU: naga parses and
-//! validates `spotlight::shader::WGSL`; the committed GLSL, HLSL and MSL
+//! validates `spotlight::shader::WGSL` (alone, with its structs in uniform
+//! and storage buffers, and with the `LightSet` walk); lays its structs out
+//! as the table of `src/shader/layout.rs`, which the main crate's unit
+//! tests hold the `#[repr(C)]` structs to; the committed GLSL, HLSL and MSL
 //! translations (`src/shaders/generated/`) are exactly what naga makes of
-//! the current WGSL (`tests/common/translate.rs`, which
+//! the current WGSL (`gpu-tests/tests/common/translate.rs`, which
 //! `scripts/shader-translations.sh` runs to write them); and each declares
 //! the public names.
 
+#[path = "../../src/shader/layout.rs"]
+mod layout;
 #[path = "common/translate.rs"]
 mod translate;
 
@@ -41,11 +46,91 @@ fn naga_parses_and_validates_the_wgsl() {
     }
 }
 
+/// The WGSL structs' member names, offsets and sizes, as naga lays them
+/// out, are the layout table's (and so the `#[repr(C)]` structs', which
+/// the main crate's `rust_structs_match_the_layout_table` holds to the
+/// same table); and the module validates with every struct in a uniform
+/// buffer (WGSL's uniform layout rules are the stricter ones: 16-byte
+/// alignment of nested structs) and in a storage buffer.
+#[test]
+fn wgsl_structs_match_the_layout_table() {
+    let module = naga::front::wgsl::parse_str(shader::WGSL).expect("the WGSL parses");
+    let mut layouter = naga::proc::Layouter::default();
+    layouter.update(module.to_ctx()).unwrap();
+    let mut seen = 0;
+    for (handle, ty) in module.types.iter() {
+        let (Some(name), naga::TypeInner::Struct { members, span }) = (&ty.name, &ty.inner) else {
+            continue;
+        };
+        let Some(expected) = layout::GPU_STRUCTS.iter().find(|s| s.name == name) else {
+            continue;
+        };
+        seen += 1;
+        assert_eq!(*span as usize, expected.size, "{name}: size");
+        assert_eq!(
+            layouter[handle].size as usize, expected.size,
+            "{name}: size"
+        );
+        let wgsl: Vec<(&str, usize)> = members
+            .iter()
+            .map(|m| (m.name.as_deref().unwrap(), m.offset as usize))
+            .collect();
+        assert_eq!(wgsl, expected.members, "{name}: members and offsets");
+    }
+    assert_eq!(seen, layout::GPU_STRUCTS.len(), "every struct was compared");
+
+    // The same structs in uniform and storage buffers validate.
+    let uses = "
+        @group(0) @binding(0) var<uniform> u_spot: SpotLight;
+        @group(0) @binding(1) var<uniform> u_cylinder: CylinderLight;
+        @group(0) @binding(2) var<uniform> u_point: PointLight;
+        @group(0) @binding(3) var<storage, read> s_spots: array<SpotLight>;
+        @group(0) @binding(4) var<storage, read_write> out: array<f32>;
+        @compute @workgroup_size(1)
+        fn main() {
+            let p = vec3<f32>(1.0, 2.0, 3.0);
+            out[0] = spot_intensity(u_spot, p) + cylinder_intensity(u_cylinder, p)
+                + point_intensity(u_point, p) + spot_intensity(s_spots[1], p);
+        }";
+    let source = format!("{}\n{uses}", shader::WGSL);
+    validate(
+        &source,
+        "the module validates with its structs in uniform and storage buffers",
+    );
+}
+
+#[test]
+fn the_light_set_walk_validates() {
+    let source = format!(
+        "{}\n{}\n{}",
+        shader::WGSL,
+        shader::LIGHT_SET_WGSL,
+        "@group(0) @binding(0) var<storage, read> spotlight_set: array<SpotlightSetEntry>;
+        @group(0) @binding(1) var<storage, read_write> out: array<vec4<f32>>;
+        @compute @workgroup_size(1)
+        fn main() { out[0] = vec4<f32>(light_set_shade(vec3<f32>(1.0), vec3<f32>(0.0, 1.0, 0.0)), 0.0); }"
+    );
+    validate(&source, "the light set's walk validates");
+}
+
+/// Parses and validates `source` with every validation flag and no
+/// optional capability; `what` names the check in the failure.
+fn validate(source: &str, what: &str) {
+    let module = naga::front::wgsl::parse_str(source)
+        .unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(source)));
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(source)));
+}
+
 #[test]
 fn committed_translations_are_current() {
     let translations = translate::translations().unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(translations.len(), 4);
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = std::path::Path::new(translate::ROOT);
     let mut stale = Vec::new();
     for t in &translations {
         let path = format!("{}/{}", translate::DIR, t.file);
@@ -69,7 +154,7 @@ fn committed_translations_are_current() {
 
 #[test]
 fn exposed_translations_are_the_committed_files() {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = std::path::Path::new(translate::ROOT);
     for (name, text, file) in [
         ("GLSL_450", shader::GLSL_450, "spotlight.450.glsl"),
         ("GLSL_ES_300", shader::GLSL_ES_300, "spotlight.300es.glsl"),

@@ -1,8 +1,8 @@
 //! Comparison shaders for the crate's WGSL module, test-only:
 //!
-//! - [`NAIVE_WGSL`] (`tests/shaders/naive.wgsl`): POV-Ray's spotlight in
-//!   cosine space with the builtin `pow`, as a renderer author would first
-//!   write it, and [`NaiveSpot`], its parameters;
+//! - [`NAIVE_WGSL`] (`gpu-tests/tests/shaders/naive.wgsl`): POV-Ray's
+//!   spotlight in cosine space with the builtin `pow`, as a renderer
+//!   author would first write it, and [`NaiveSpot`], its parameters;
 //! - [`builtin_pow_variant`]: the crate's own module with its power and
 //!   fade functions rewritten onto the GPU builtins `pow`, `exp2` and
 //!   `log2`, so the versine formulation can be weighed apart from the
@@ -12,9 +12,9 @@
 //! - [`light_constant`]: a light's `gpu_params().to_bytes()` as a WGSL
 //!   `const` of its struct (checked bit for bit against naga's reading of
 //!   it), so a shader can be compiled with the light's shape known:
-//!   `examples/shader_cost.rs` counts the SPIR-V of such shaders,
-//!   `examples/gpu_branches.rs` times them against the light read from a
-//!   storage buffer.
+//!   `gpu-tests/examples/shader_cost.rs` counts the SPIR-V of such
+//!   shaders, `gpu-tests/examples/gpu_branches.rs` times them against the
+//!   light read from a storage buffer.
 //!
 //! Every rewrite is textual and checked: it panics, naming what it looked
 //! for, unless the text it replaces occurs exactly once, so a change in
@@ -223,19 +223,19 @@ pub fn builtin_pow_variant_of(source: &str) -> String {
     let source = replace_function_body(
         source,
         "fn spotlight_pow_one_minus(v: f32, t: f32, fast: bool) -> f32",
-        "    // builtin-pow variant (tests/common/shader_variants.rs).
+        "    // builtin-pow variant (gpu-tests/tests/common/shader_variants.rs).
     return pow(max(1.0 - v, SPOTLIGHT_FLUSH_VALUE), t);",
     );
     let source = replace_function_body(
         &source,
         "fn spotlight_pow_one_minus_near(v: f32, t: f32, fast: bool) -> f32",
-        "    // builtin-pow variant (tests/common/shader_variants.rs).
+        "    // builtin-pow variant (gpu-tests/tests/common/shader_variants.rs).
     return pow(1.0 - min(v, 0.5), t);",
     );
     replace_function_body(
         &source,
         "fn spotlight_fade_power(f: SpotlightFade, y: f32, extra: f32) -> f32",
-        "    // builtin-pow variant (tests/common/shader_variants.rs).
+        "    // builtin-pow variant (gpu-tests/tests/common/shader_variants.rs).
     return exp2(clamp(f.power * (log2(y) + extra), SPOTLIGHT_FLUSH, -SPOTLIGHT_FLUSH));",
     )
 }

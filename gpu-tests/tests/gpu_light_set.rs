@@ -1,7 +1,7 @@
 //! A whole `LightSet` on the GPU: `LightSet::gpu_params` (the hierarchy
 //! flattened, then the lights) walked per point by
 //! `spotlight::shader::LIGHT_SET_WGSL`'s `light_set_shade`, on a Vulkan
-//! device (Mesa's lavapipe in CI) through `tests/common/gpu.rs`.
+//! device (Mesa's lavapipe in CI) through `gpu-tests/tests/common/gpu.rs`.
 //!
 //! Two checks:
 //! - the walk culls conservatively: its sums equal, bit for bit, a walk

@@ -4,7 +4,7 @@
 //! the builtin `pow`.
 //!
 //! ```text
-//! cargo run --example shader_cost [-- [--keep DIR] [--no-loop-bounding] [--wgsl FILE]]
+//! cargo run -p spotlight-gpu-tests --example shader_cost [-- [--keep DIR] [--no-loop-bounding] [--wgsl FILE]]
 //! scripts/shader-cost.sh            (installs spirv-tools if needed)
 //! ```
 //!
@@ -27,11 +27,11 @@
 //!    for the WGSL struct, into a WGSL constructor: `const COST_LIGHT:
 //!    SpotLight = SpotLight(vec3<f32>(…), …);`. The decoded constant is
 //!    read back from naga's module and checked against the bytes, bit for
-//!    bit (`light_constant` of `tests/common/shader_variants.rs`).
+//!    bit (`light_constant` of `gpu-tests/tests/common/shader_variants.rs`).
 //! 2. The module under test (`spotlight::shader::WGSL`, or a variant of
-//!    `tests/common/shader_variants.rs`) gets one compute entry point,
-//!    `cost_out[0] = spot_intensity(COST_LIGHT, cost_points[0].xyz)`, with
-//!    the point read from a storage buffer (so nothing about the point is
+//!    `gpu-tests/tests/common/shader_variants.rs`) gets one compute entry
+//!    point, `cost_out[0] = spot_intensity(COST_LIGHT, cost_points[0].xyz)`,
+//!    with the point read from a storage buffer (so nothing about the point is
 //!    known) and the result written to another. naga validates it and
 //!    writes SPIR-V 1.0 (`naga::back::spv`, default options: loops get
 //!    naga's bounding counter, as under wgpu), and `spirv-opt -O` inlines
@@ -135,7 +135,7 @@ enum Module {
     Crate,
     /// `builtin_pow_variant()` (of the `--wgsl` file, if given).
     BuiltinPow,
-    /// `tests/shaders/naive.wgsl`.
+    /// `gpu-tests/tests/shaders/naive.wgsl`.
     Naive,
 }
 

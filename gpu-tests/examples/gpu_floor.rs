@@ -1,4 +1,5 @@
-//! The oblique spot on the floor of `examples/figures.rs`, rendered on the
+//! The oblique spot on the floor of `examples/figures.rs` (the main
+//! crate's; the scene is its `examples/common/floor.rs`), rendered on the
 //! GPU: the crate's WGSL module (`spotlight::shader::WGSL`) in a compute
 //! shader through wgpu, on whatever Vulkan adapter the machine has (Mesa's
 //! lavapipe here). It writes `oblique_spot_gpu.png` beside the CPU's
@@ -6,14 +7,14 @@
 //! in the values and in the 8-bit pixels.
 //!
 //! ```text
-//! cargo run --release --example gpu_floor -- [out_dir]   (default: figures)
+//! cargo run -p spotlight-gpu-tests --release --example gpu_floor -- [out_dir]   (default: figures)
 //! ```
 //!
-//! wgpu and pollster are dev-dependencies of the crate: the example needs
-//! them, the library does not. The device setup is the test harness's
-//! (`tests/common/gpu.rs`).
+//! wgpu and pollster are dev-dependencies of the `gpu-tests/` workspace
+//! member: the example needs them, the library does not. The device setup
+//! is the test harness's (`gpu-tests/tests/common/gpu.rs`).
 
-#[path = "common/floor.rs"]
+#[path = "../../examples/common/floor.rs"]
 mod floor;
 #[path = "../tests/common/gpu.rs"]
 mod gpu;

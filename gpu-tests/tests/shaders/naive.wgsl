@@ -1,7 +1,7 @@
 // naive.wgsl: POV-Ray's spotlight as a renderer author would first write it,
 // in cosine space with the GPU's builtins. Test-only: the baseline that the
 // crate's shader (src/shaders/spotlight.wgsl) is compared against, for cost
-// (examples/shader_cost.rs) and as a second opinion in tests.
+// (gpu-tests/examples/shader_cost.rs) and as a second opinion in tests.
 //
 // It follows POV-Ray's rule (../shared/spec/SEMANTICS.md) exactly in exact
 // arithmetic:

@@ -1,8 +1,9 @@
 //! The translations of `spotlight::shader::WGSL` into GLSL 4.50, GLSL ES
 //! 3.00, HLSL and MSL, by naga: the one source of both
-//! `examples/shader_translations.rs` (which writes them into
-//! `src/shaders/generated/`) and `tests/shaders.rs` (which checks that the
-//! committed files are what this produces). Included by path:
+//! `gpu-tests/examples/shader_translations.rs` (which writes them into the
+//! main crate's `src/shaders/generated/`) and `gpu-tests/tests/shaders.rs`
+//! (which checks that the committed files are what this produces).
+//! Included by path:
 //!
 //! ```text
 //! #[path = "common/translate.rs"]
@@ -17,7 +18,11 @@
 
 use std::fmt::Write as _;
 
-/// Where the translations are committed, from the crate's root.
+/// The main crate's root (this workspace's, one up from `gpu-tests/`):
+/// what [`DIR`], [`SCRIPT`] and the workspace's Cargo.lock are relative to.
+pub const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+
+/// Where the translations are committed, from [`ROOT`].
 pub const DIR: &str = "src/shaders/generated";
 
 /// The command that regenerates them.
@@ -218,11 +223,11 @@ fn msl(module: &naga::Module, info: &naga::valid::ModuleInfo) -> Result<String, 
     Ok(text)
 }
 
-/// The version of naga in Cargo.lock (the one these tests and the example
-/// link).
+/// The version of naga in the workspace's Cargo.lock (the one these tests
+/// and the example link).
 fn naga_version() -> Result<String, String> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.lock");
-    let lock = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let path = format!("{ROOT}/Cargo.lock");
+    let lock = std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?;
     let versions: Vec<&str> = lock
         .split("[[package]]")
         .filter_map(|package| {
@@ -401,8 +406,9 @@ fn header(target: Target, naga_version: &str, names: &Names) -> String {
         &mut out,
         &format!(
             "GENERATED: do not edit. Regenerate with {SCRIPT} (which runs `cargo \
-             run --example shader_translations`); tests/shaders.rs fails while \
-             this file differs from what the current WGSL and naga give."
+             run -p spotlight-gpu-tests --example shader_translations`); \
+             gpu-tests/tests/shaders.rs fails while this file differs from what \
+             the current WGSL and naga give."
         ),
     );
     out.push_str("//\n");

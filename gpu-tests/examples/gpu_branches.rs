@@ -21,8 +21,8 @@
 //!   loaded per point.
 //!
 //! ```text
-//! cargo run --example gpu_branches [-- [--rounds N] [--side N] [--show]]
-//! cargo run --release --example gpu_branches
+//! cargo run -p spotlight-gpu-tests --example gpu_branches [-- [--rounds N] [--side N] [--show]]
+//! cargo run -p spotlight-gpu-tests --release --example gpu_branches
 //! ```
 //!
 //! Prints a Markdown table to stdout: per configuration the fraction of
@@ -63,8 +63,8 @@
 //! shader is compiled by LLVM to SIMD code run over the invocations by a
 //! pool of threads; a real GPU has another compiler and another cost of a
 //! branch, so its numbers would differ. The setup is the test harness's
-//! (`tests/common/gpu.rs`), the constant `light_constant` of
-//! `tests/common/shader_variants.rs`.
+//! (`gpu-tests/tests/common/gpu.rs`), the constant `light_constant` of
+//! `gpu-tests/tests/common/shader_variants.rs`.
 
 #[path = "../tests/common/gpu.rs"]
 mod gpu;
@@ -476,7 +476,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     );
     println!("- adapter: {}", gpu.adapter_name());
     println!(
-        "- command: `cargo run{} --example gpu_branches{}{}` (host code in the {profile} profile; \
+        "- command: `cargo run -p spotlight-gpu-tests{} --example gpu_branches{}{}` (host code in the {profile} profile; \
          the driver compiles the shaders either way)",
         if profile == "release" {
             " --release"

@@ -1,15 +1,16 @@
 //! Writes naga's GLSL 4.50, GLSL ES 3.00, HLSL and MSL translations of
-//! `spotlight::shader::WGSL` into `src/shaders/generated/` (what
-//! `spotlight::shader::GLSL_450`, `GLSL_ES_300`, `HLSL` and `MSL` include).
-//! Run by `scripts/shader-translations.sh`, which also validates them;
-//! `tests/shaders.rs` fails while the committed files are stale.
+//! `spotlight::shader::WGSL` into the main crate's `src/shaders/generated/`
+//! (what `spotlight::shader::GLSL_450`, `GLSL_ES_300`, `HLSL` and `MSL`
+//! include). Run by `scripts/shader-translations.sh`, which also validates
+//! them; `gpu-tests/tests/shaders.rs` fails while the committed files are
+//! stale.
 //!
 //! ```text
-//! cargo run --example shader_translations
+//! cargo run -p spotlight-gpu-tests --example shader_translations
 //! ```
 //!
-//! The translation itself is in `tests/common/translate.rs`, which the test
-//! shares.
+//! The translation itself is in `gpu-tests/tests/common/translate.rs`,
+//! which the test shares.
 
 #[path = "../tests/common/translate.rs"]
 mod translate;
@@ -24,7 +25,7 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(translate::DIR);
+    let dir = std::path::Path::new(translate::ROOT).join(translate::DIR);
     if let Err(e) = std::fs::create_dir_all(&dir) {
         eprintln!("error: {}: {e}", dir.display());
         return ExitCode::FAILURE;

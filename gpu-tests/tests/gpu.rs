@@ -1,6 +1,6 @@
 //! The WGSL shaders on a real Vulkan device (Mesa's lavapipe in CI), through
-//! the compute harness of `tests/common/gpu.rs`: the harness's own tests,
-//! and the GPU accuracy proof.
+//! the compute harness of `gpu-tests/tests/common/gpu.rs`: the harness's
+//! own tests, and the GPU accuracy proof.
 //!
 //! Without a Vulkan adapter every test prints a `SKIPPED` line and passes;
 //! with `SPOTLIGHT_REQUIRE_GPU=1` (as `.ci/run` sets) it fails instead.
@@ -45,14 +45,14 @@
 //!   (`intensity_points`) on the same points.
 //!
 //! Beside it, through the same spotlight sweeps and against the same
-//! bounds, two comparison shaders of `tests/common/shader_variants.rs`,
-//! reported (`COMPARE` lines: worst error/tolerance, how many points over
-//! the bound, how many NaN or infinite) but not asserted, as they are
-//! expected to miss the bounds:
+//! bounds, two comparison shaders of
+//! `gpu-tests/tests/common/shader_variants.rs`, reported (`COMPARE` lines:
+//! worst error/tolerance, how many points over the bound, how many NaN or
+//! infinite) but not asserted, as they are expected to miss the bounds:
 //!
 //! - `naive`: POV-Ray's formula in cosine space with the builtin `pow`
-//!   (`tests/shaders/naive.wgsl`, its cosines computed once in `f64`), the
-//!   same code for both tiers;
+//!   (`gpu-tests/tests/shaders/naive.wgsl`, its cosines computed once in
+//!   `f64`), the same code for both tiers;
 //! - `builtin-pow`: the crate's module with the builtin `pow`, `exp2` and
 //!   `log2` in place of its own polynomials (`builtin_pow_variant`).
 //!
@@ -70,14 +70,15 @@
 //! flushed). The `SUBNORMAL` line counts those points and which readings
 //! they meet.
 
+#[path = "../../tests/common/mod.rs"]
 mod common;
-#[path = "common/fade.rs"]
+#[path = "../../tests/common/fade.rs"]
 mod fade;
 #[path = "common/gpu.rs"]
 mod gpu;
 #[path = "common/shader_variants.rs"]
 mod shader_variants;
-#[path = "common/sweep.rs"]
+#[path = "../../tests/common/sweep.rs"]
 mod sweep;
 
 use std::fmt::Write as _;

@@ -1,10 +1,9 @@
-//! The comparison shaders of `tests/common/shader_variants.rs` (the naive
-//! cosine-space formula, the crate's module on builtin `pow`, the
-//! main-path module of `examples/shader_cost.rs`) parse and validate with
-//! naga, and their source rewrites fail loudly when what they replace is
-//! missing.
+//! The comparison shaders of `gpu-tests/tests/common/shader_variants.rs`
+//! (the naive cosine-space formula, the crate's module on builtin `pow`,
+//! the main-path module of `gpu-tests/examples/shader_cost.rs`) parse and
+//! validate with naga, and their source rewrites fail loudly when what they
+//! replace is missing.
 
-mod common;
 #[path = "common/shader_variants.rs"]
 mod shader_variants;
 

@@ -325,7 +325,7 @@ impl Gpu {
     /// The WGSL the harness puts between the module and the entry source.
     fn header(&self) -> String {
         format!(
-            "// ---- tests/common/gpu.rs: the harness header ----\n\
+            "// ---- gpu-tests/tests/common/gpu.rs: the harness header ----\n\
              @group(0) @binding(1) var<storage, read> harness_inputs: array<vec4<f32>>;\n\
              @group(0) @binding(2) var<storage, read_write> harness_out: array<f32>;\n\
              const HARNESS_ROW_WIDTH: u32 = {}u;\n\
