@@ -90,7 +90,7 @@ use gpu::{gpu_or_skip, Gpu};
 use shader_variants::{builtin_pow_variant, NaiveSpot, NAIVE_WGSL};
 use spotlight::glam::Vec3;
 use spotlight::{Accuracy, CylinderLight, PointLight, SpotLight};
-use sweep::{Exact, Params, Width};
+use sweep::{Exact, Params, Rng, Width};
 
 /// The function under test of the harness's own tests: one exact multiply
 /// by 2 and one correctly rounded add, so the GPU must match the CPU bit
@@ -105,17 +105,9 @@ fn double_it(v: [f32; 4]) -> f32 {
 /// [-20, 20] (normal numbers far from overflow, so that no denormal flush
 /// or infinity can differ between devices), and `w` = `light` as bits.
 fn inputs(n: usize, seed: u64, lights: u32) -> Vec<[f32; 4]> {
-    let mut state = seed;
-    let mut next = move || {
-        // SplitMix64.
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    };
+    let mut rng = Rng::new(seed);
     let mut number = move || {
-        let r = next();
+        let r = rng.next_u64();
         let sign = (r as u32 & 1) << 31;
         let exponent = (127 - 20 + (r >> 8) % 41) as u32;
         let mantissa = (r >> 32) as u32 & 0x007F_FFFF;
