@@ -10,6 +10,8 @@
 
 #[path = "../../src/shader/layout.rs"]
 mod layout;
+#[path = "common/shader_variants.rs"]
+mod shader_variants; // for its `parse`, naga's parse and full validation
 #[path = "common/translate.rs"]
 mod translate;
 
@@ -93,10 +95,7 @@ fn wgsl_structs_match_the_layout_table() {
                 + point_intensity(u_point, p) + spot_intensity(s_spots[1], p);
         }";
     let source = format!("{}\n{uses}", shader::WGSL);
-    validate(
-        &source,
-        "the module validates with its structs in uniform and storage buffers",
-    );
+    shader_variants::parse(&source);
 }
 
 #[test]
@@ -110,20 +109,7 @@ fn the_light_set_walk_validates() {
         @compute @workgroup_size(1)
         fn main() { out[0] = vec4<f32>(light_set_shade(vec3<f32>(1.0), vec3<f32>(0.0, 1.0, 0.0)), 0.0); }"
     );
-    validate(&source, "the light set's walk validates");
-}
-
-/// Parses and validates `source` with every validation flag and no
-/// optional capability; `what` names the check in the failure.
-fn validate(source: &str, what: &str) {
-    let module = naga::front::wgsl::parse_str(source)
-        .unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(source)));
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("{what}: {}", e.emit_to_string(source)));
+    shader_variants::parse(&source);
 }
 
 #[test]
