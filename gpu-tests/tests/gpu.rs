@@ -1,6 +1,6 @@
 //! The WGSL shaders on a real Vulkan device (Mesa's lavapipe in CI), through
-//! the compute harness of `tests/common/gpu.rs`: the harness's own tests,
-//! and the GPU accuracy proof.
+//! the compute harness of `gpu-tests/tests/common/gpu.rs`: the harness's
+//! own tests, and the GPU accuracy proof.
 //!
 //! Without a Vulkan adapter every test prints a `SKIPPED` line and passes;
 //! with `SPOTLIGHT_REQUIRE_GPU=1` (as `.ci/run` sets) it fails instead.
@@ -45,14 +45,14 @@
 //!   (`intensity_points`) on the same points.
 //!
 //! Beside it, through the same spotlight sweeps and against the same
-//! bounds, two comparison shaders of `tests/common/shader_variants.rs`,
-//! reported (`COMPARE` lines: worst error/tolerance, how many points over
-//! the bound, how many NaN or infinite) but not asserted, as they are
-//! expected to miss the bounds:
+//! bounds, two comparison shaders of
+//! `gpu-tests/tests/common/shader_variants.rs`, reported (`COMPARE` lines:
+//! worst error/tolerance, how many points over the bound, how many NaN or
+//! infinite) but not asserted, as they are expected to miss the bounds:
 //!
 //! - `naive`: POV-Ray's formula in cosine space with the builtin `pow`
-//!   (`tests/shaders/naive.wgsl`, its cosines computed once in `f64`), the
-//!   same code for both tiers;
+//!   (`gpu-tests/tests/shaders/naive.wgsl`, its cosines computed once in
+//!   `f64`), the same code for both tiers;
 //! - `builtin-pow`: the crate's module with the builtin `pow`, `exp2` and
 //!   `log2` in place of its own polynomials (`builtin_pow_variant`).
 //!
@@ -70,14 +70,15 @@
 //! flushed). The `SUBNORMAL` line counts those points and which readings
 //! they meet.
 
+#[path = "../../tests/common/mod.rs"]
 mod common;
-#[path = "common/fade.rs"]
+#[path = "../../tests/common/fade.rs"]
 mod fade;
 #[path = "common/gpu.rs"]
 mod gpu;
 #[path = "common/shader_variants.rs"]
 mod shader_variants;
-#[path = "common/sweep.rs"]
+#[path = "../../tests/common/sweep.rs"]
 mod sweep;
 
 use std::fmt::Write as _;
@@ -89,7 +90,7 @@ use gpu::{gpu_or_skip, Gpu};
 use shader_variants::{builtin_pow_variant, NaiveSpot, NAIVE_WGSL};
 use spotlight::glam::Vec3;
 use spotlight::{Accuracy, CylinderLight, PointLight, SpotLight};
-use sweep::{Exact, Params, Width};
+use sweep::{Exact, Params, Rng, Width};
 
 /// The function under test of the harness's own tests: one exact multiply
 /// by 2 and one correctly rounded add, so the GPU must match the CPU bit
@@ -104,17 +105,9 @@ fn double_it(v: [f32; 4]) -> f32 {
 /// [-20, 20] (normal numbers far from overflow, so that no denormal flush
 /// or infinity can differ between devices), and `w` = `light` as bits.
 fn inputs(n: usize, seed: u64, lights: u32) -> Vec<[f32; 4]> {
-    let mut state = seed;
-    let mut next = move || {
-        // SplitMix64.
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    };
+    let mut rng = Rng::new(seed);
     let mut number = move || {
-        let r = next();
+        let r = rng.next_u64();
         let sign = (r as u32 & 1) << 31;
         let exponent = (127 - 20 + (r >> 8) % 41) as u32;
         let mantissa = (r >> 32) as u32 & 0x007F_FFFF;
