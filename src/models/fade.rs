@@ -119,7 +119,8 @@ pub(crate) struct FadeModel<F> {
 }
 
 impl<F: KernelReal> FadeModel<F> {
-    /// No fade.
+    /// No fade (the compat fits' canonical frame, which needs `std`).
+    #[cfg(feature = "std")]
     pub(crate) fn none() -> Self {
         Self::new(&FadeParams {
             kind: FadeKind::None,

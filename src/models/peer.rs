@@ -185,7 +185,9 @@ pub(crate) struct DistanceModel<F> {
 }
 
 impl<F: KernelReal> DistanceModel<F> {
-    /// No distance factor at all (POV-Ray's lights, whose fade is their own).
+    /// No distance factor at all (the compat fits' canonical frame, which
+    /// needs `std`).
+    #[cfg(feature = "std")]
     pub(crate) fn none() -> Self {
         Self::new(&DistanceParams {
             inverse: Inverse::None,
