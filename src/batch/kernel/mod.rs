@@ -29,7 +29,6 @@ pub(crate) use cos::{cos_scalar, CosBatch};
 pub(crate) use direct::Accumulate;
 pub(crate) use direct::{direction, Towards};
 
-use core::marker::PhantomData;
 
 use super::lanes::powi_chain;
 use super::lanes::Lanes;
@@ -402,6 +401,13 @@ pub(crate) fn intensity_at<M: LightKernel>(
 /// The attenuation at structure-of-arrays points, on `kernel` (which the
 /// light checked to be supported when it was built). The slices must have
 /// the same length.
+///
+/// The shape is chosen before the lane type, so that each light, shape
+/// and instruction set is a function of its own (the instruction set's
+/// entry point, `run_f32_here` and so on, is generic over the job): chosen
+/// after, every shape of a light was inlined into one function per
+/// instruction set, up to 550 KB of machine code that LLVM optimised on
+/// one core, which made the library's release build take minutes.
 pub(crate) fn intensity_soa<M: LightKernel>(
     kernel: Kernel,
     model: &M,
@@ -411,21 +417,20 @@ pub(crate) fn intensity_soa<M: LightKernel>(
     zs: &[M::Real],
     out: &mut [M::Real],
 ) {
-    <M::Real as BatchReal>::run_on(
+    model.dispatch(PointsJob {
         kernel,
-        PointsJob {
-            model,
-            exact,
-            xs,
-            ys,
-            zs,
-            out,
-        },
-    );
+        model,
+        exact,
+        xs,
+        ys,
+        zs,
+        out,
+    });
 }
 
-/// A batch call, before the lane type is chosen.
+/// A batch call, before the shape is chosen.
 struct PointsJob<'a, M: LightKernel> {
+    kernel: Kernel,
     model: &'a M,
     exact: &'a M::Exact,
     xs: &'a [M::Real],
@@ -434,27 +439,27 @@ struct PointsJob<'a, M: LightKernel> {
     out: &'a mut [M::Real],
 }
 
-impl<M: LightKernel> LaneJob<M::Real> for PointsJob<'_, M> {
-    #[inline(always)]
-    fn run<V: Lanes<Real = M::Real>>(self) {
-        let model = self.model;
-        model.dispatch(ShapedPoints::<M, V> {
-            job: self,
-            lanes: PhantomData,
-        });
-    }
-}
-
-/// A batch call with its lane type, before the shape is chosen.
-struct ShapedPoints<'a, M: LightKernel, V> {
-    job: PointsJob<'a, M>,
-    lanes: PhantomData<fn() -> V>,
-}
-
-impl<M: LightKernel, V: Lanes<Real = M::Real>> WithProfile for ShapedPoints<'_, M, V> {
+impl<M: LightKernel> WithProfile for PointsJob<'_, M> {
     type Output = ();
     #[inline(always)]
     fn run<const BAND: u8, const POWER: u8, const FAST: bool>(self) {
+        <M::Real as BatchReal>::run_on(
+            self.kernel,
+            ShapedPoints::<M, BAND, POWER, FAST> { job: self },
+        );
+    }
+}
+
+/// A batch call with its shape, before the lane type is chosen.
+struct ShapedPoints<'a, M: LightKernel, const BAND: u8, const POWER: u8, const FAST: bool> {
+    job: PointsJob<'a, M>,
+}
+
+impl<M: LightKernel, const BAND: u8, const POWER: u8, const FAST: bool> LaneJob<M::Real>
+    for ShapedPoints<'_, M, BAND, POWER, FAST>
+{
+    #[inline(always)]
+    fn run<V: Lanes<Real = M::Real>>(self) {
         let PointsJob {
             model,
             exact,
@@ -462,6 +467,7 @@ impl<M: LightKernel, V: Lanes<Real = M::Real>> WithProfile for ShapedPoints<'_, 
             ys,
             zs,
             out,
+            ..
         } = self.job;
         run_points(&model.chunk::<V, BAND, POWER, FAST>(exact), xs, ys, zs, out);
     }
