@@ -7,6 +7,10 @@
 //!
 //! Run: `cargo bench --bench emission`.
 
+// The tests' seeded generator (SplitMix64), for the sample coordinates.
+#[path = "../tests/common/rng.rs"]
+mod rng;
+
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -17,19 +21,6 @@ use spotlight::{CylinderLight, Emission, SpotLight};
 const SAMPLES: usize = 1 << 16;
 /// Timing: the fastest of this many runs (the machine is shared).
 const RUNS: usize = 9;
-
-/// SplitMix64, for the sample coordinates.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f32 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
 
 /// The fastest of [`RUNS`] runs of `f`, in nanoseconds per sample.
 fn time(mut f: impl FnMut()) -> f64 {
@@ -125,8 +116,10 @@ impl Naive {
 }
 
 fn main() {
-    let mut rng = Rng(7);
-    let u: Vec<[f32; 2]> = (0..SAMPLES).map(|_| [rng.next(), rng.next()]).collect();
+    let mut rng = rng::Rng::new(7);
+    let u: Vec<[f32; 2]> = (0..SAMPLES)
+        .map(|_| [rng.unit_f32(), rng.unit_f32()])
+        .collect();
     let mut out = vec![Emission::default(); SAMPLES];
     let mut naive_out = vec![Vec3::ZERO; SAMPLES];
 

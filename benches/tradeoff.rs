@@ -89,16 +89,16 @@ fn normalised(a: [f64; 3]) -> [f64; 3] {
 /// light does something (inside and just outside its cone, at its edges,
 /// near the axis), and some over the whole sphere.
 fn random_case(rng: &mut Rng, tightness: f32) -> Case {
-    let location = [0; 3].map(|_| rng.range(-100.0, 100.0) as f32);
-    let axis = rng.direction();
-    let reach = rng.log_range(1.0, 100.0);
+    let location = [0; 3].map(|_| rng.uniform(-100.0, 100.0) as f32);
+    let axis = rng.spherical_direction();
+    let reach = rng.log_uniform(1.0, 100.0);
     let point_at = add(location.map(f64::from), reach, axis).map(|c| c as f32);
-    let radius = rng.log_range(0.001, 80.0);
+    let radius = rng.log_uniform(0.001, 80.0);
     let falloff = match rng.next_u64() % 8 {
-        0 => radius,                                           // hard edge
-        1 => radius * rng.range(0.3, 1.0),                     // falloff ignored
-        2 | 3 => (radius * rng.log_range(1.0, 4.0)).min(89.0), // narrow band
-        _ => rng.range(radius, 89.0),                          // wide band
+        0 => radius,                                             // hard edge
+        1 => radius * rng.uniform(0.3, 1.0),                     // falloff ignored
+        2 | 3 => (radius * rng.log_uniform(1.0, 4.0)).min(89.0), // narrow band
+        _ => rng.uniform(radius, 89.0),                          // wide band
     };
     let (radius, falloff) = (radius as f32, falloff as f32);
     let r = RefSpot::new(
@@ -121,19 +121,19 @@ fn random_case(rng: &mut Rng, tightness: f32) -> Case {
     let (mut exact, mut tolerance_precise, mut tolerance_fast) = (vec![], vec![], vec![]);
     while soa.len() < POINTS_PER_LIGHT {
         let theta_deg = match rng.next_u64() % 20 {
-            0..=11 => rng.range(0.0, (1.2 * cone).min(90.0)),
+            0..=11 => rng.uniform(0.0, (1.2 * cone).min(90.0)),
             12 | 13 => {
                 let edge = if rng.unit() < 0.5 { radius } else { falloff };
-                f64::from(edge) * (1.0 + rng.range(-1e-3, 1e-3))
+                f64::from(edge) * (1.0 + rng.uniform(-1e-3, 1e-3))
             }
-            14..=16 => rng.range(0.0, 100.0),
-            _ => rng.log_range(1e-6, cone.max(1e-5)),
+            14..=16 => rng.uniform(0.0, 100.0),
+            _ => rng.log_uniform(1e-6, cone.max(1e-5)),
         };
         let (s, c) = theta_deg.to_radians().sin_cos();
-        let phi = rng.range(0.0, std::f64::consts::TAU);
+        let phi = rng.uniform(0.0, std::f64::consts::TAU);
         let dir = add(add([0.0; 3], c, a), s * phi.cos(), e1);
         let dir = add(dir, s * phi.sin(), e2);
-        let dist = rng.log_range(0.1, 1000.0);
+        let dist = rng.log_uniform(0.1, 1000.0);
         let p = add(location.map(f64::from), dist, dir).map(|x| x as f32);
         let pd = p.map(f64::from);
         if pd == location.map(f64::from) {

@@ -64,6 +64,10 @@
 //! - `photons_theta.svg`: the sampled θ as a density per degree (bars)
 //!   against the exact density `2π A(θ) sin θ / P` (line).
 
+// SplitMix64 (the tests' generator), so every run shoots the same photons.
+#[path = "../tests/common/rng.rs"]
+mod rng;
+
 use std::error::Error;
 use std::fs::{self, File};
 use std::io::BufWriter;
@@ -115,25 +119,6 @@ const GAP: usize = 8;
 
 /// How many times the batch sampler is timed; the fastest run is reported.
 const RUNS: usize = 3;
-
-/// SplitMix64: a tiny deterministic generator, so every run shoots the same
-/// photons.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`, on the 2^-24 grid (every value exact in `f32`).
-    fn unit(&mut self) -> f32 {
-        (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32
-    }
-}
 
 /// The attenuation at angle θ (radians) from the axis by the formula of the
 /// crate's documentation, in `f64`, independent of the crate's code:
@@ -376,8 +361,10 @@ fn main() -> Result<(), Box<dyn Error>> {
     );
 
     // The photons.
-    let mut rng = Rng(0x9407_0a5e_ed5e_ed00);
-    let u: Vec<[f32; 2]> = (0..PHOTONS).map(|_| [rng.unit(), rng.unit()]).collect();
+    let mut rng = rng::Rng::new(0x9407_0a5e_ed5e_ed00);
+    let u: Vec<[f32; 2]> = (0..PHOTONS)
+        .map(|_| [rng.unit_f32(), rng.unit_f32()])
+        .collect();
     let mut rays = vec![Emission::default(); PHOTONS];
     let mut best = Duration::MAX;
     for _ in 0..RUNS {

@@ -43,6 +43,10 @@
 //!   tile, through a viridis-like ramp from 0 (dark blue) to the largest
 //!   count (yellow), which the example prints.
 
+// SplitMix64 (the tests' generator), so the scene is the same on every run.
+#[path = "../tests/common/rng.rs"]
+mod rng;
+
 use std::error::Error;
 use std::fs::{self, File};
 use std::io::BufWriter;
@@ -51,6 +55,8 @@ use std::time::{Duration, Instant};
 
 use spotlight::glam::Vec3;
 use spotlight::{CylinderLight, Light, LightSet, SpotLight};
+
+use rng::Rng;
 
 /// The output folder when none is given on the command line.
 const DEFAULT_OUT_DIR: &str = "figures";
@@ -77,40 +83,11 @@ const CUTOFF: f32 = 1.0 / 1024.0;
 /// How many times each timed loop runs; the fastest run is reported.
 const RUNS: usize = 3;
 
-/// SplitMix64: a tiny deterministic generator, so the scene is the same on
-/// every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    fn unit(&mut self) -> f32 {
-        (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32
-    }
-
-    /// Uniform in `[lo, hi)`.
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// One of `items`, uniformly.
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[(self.next_u64() % items.len() as u64) as usize]
-    }
-}
-
 /// A saturated colour of a random hue (HSV with saturation 0.85 to 1, value
 /// 1), scaled to an intensity of 0.3 to 0.8.
 fn colour(rng: &mut Rng) -> Vec3 {
-    let h = rng.range(0.0, 6.0);
-    let s = rng.range(0.85, 1.0);
+    let h = rng.uniform_f32(0.0, 6.0);
+    let s = rng.uniform_f32(0.85, 1.0);
     let x = 1.0 - (h % 2.0 - 1.0).abs();
     let rgb = match h as u32 {
         0 => Vec3::new(1.0, x, 0.0),
@@ -121,55 +98,59 @@ fn colour(rng: &mut Rng) -> Vec3 {
         _ => Vec3::new(1.0, 0.0, x),
     };
     let rgb = Vec3::splat(1.0 - s) + rgb * s;
-    rgb * rng.range(0.3, 0.8)
+    rgb * rng.uniform_f32(0.3, 0.8)
 }
 
 /// A point of the floor, uniformly, a little inside its edges.
 fn floor_point(rng: &mut Rng) -> Vec3 {
     let half = 0.48 * FLOOR;
-    Vec3::new(rng.range(-half, half), rng.range(-half, half), 0.0)
+    Vec3::new(
+        rng.uniform_f32(-half, half),
+        rng.uniform_f32(-half, half),
+        0.0,
+    )
 }
 
 /// The scene's lights with their colours, in push order (the set has no
 /// way to list its lights, so the all-pairs loop walks this copy).
 fn stage() -> Result<Vec<(Light, Vec3)>, spotlight::Error> {
-    let mut rng = Rng(0x5eed_f100_57a6);
+    let mut rng = Rng::new(0x5eed_f100_57a6);
     let mut lights = Vec::with_capacity(SPOTS + CYLINDERS);
     for _ in 0..SPOTS {
         let target = floor_point(&mut rng);
-        let height = rng.range(6.0, 14.0);
+        let height = rng.uniform_f32(6.0, 14.0);
         // Half straight down, the others up to 35° off the vertical.
-        let tilt = if rng.unit() < 0.5 {
+        let tilt = if rng.unit_f32() < 0.5 {
             0.0
         } else {
-            rng.range(5.0, 35.0).to_radians()
+            rng.uniform_f32(5.0, 35.0).to_radians()
         };
-        let azimuth = rng.range(0.0, std::f32::consts::TAU);
+        let azimuth = rng.uniform_f32(0.0, std::f32::consts::TAU);
         let offset = height * tilt.tan();
         let location = target + Vec3::new(offset * azimuth.cos(), offset * azimuth.sin(), height);
-        let falloff = 3.0 * (50.0f32 / 3.0).powf(rng.unit());
-        let radius = if rng.unit() < 0.15 {
+        let falloff = 3.0 * (50.0f32 / 3.0).powf(rng.unit_f32());
+        let radius = if rng.unit_f32() < 0.15 {
             falloff
         } else {
-            falloff * rng.range(0.3, 0.9)
+            falloff * rng.uniform_f32(0.3, 0.9)
         };
         let mut builder = SpotLight::builder(location, target)
             .radius(radius)
             .falloff(falloff)
             .tightness(rng.pick(&[0.0, 7.3, 20.0]));
-        if rng.unit() < 1.0 / 3.0 {
-            builder = builder.fade(height * rng.range(0.6, 1.2), rng.pick(&[1.0, 2.0]));
+        if rng.unit_f32() < 1.0 / 3.0 {
+            builder = builder.fade(height * rng.uniform_f32(0.6, 1.2), rng.pick(&[1.0, 2.0]));
         }
         lights.push((builder.build()?.into(), colour(&mut rng)));
     }
     for _ in 0..CYLINDERS {
         let target = floor_point(&mut rng);
-        let location = target + Vec3::new(0.0, 0.0, rng.range(6.0, 14.0));
-        let falloff = rng.range(0.5, 2.5);
+        let location = target + Vec3::new(0.0, 0.0, rng.uniform_f32(6.0, 14.0));
+        let falloff = rng.uniform_f32(0.5, 2.5);
         let light = CylinderLight::new(
             location,
             target,
-            falloff * rng.range(0.3, 0.9),
+            falloff * rng.uniform_f32(0.3, 0.9),
             falloff,
             rng.pick(&[0.0, 0.0, 1.0, 3.0]),
         )?;

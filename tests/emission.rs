@@ -28,7 +28,7 @@ use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
 use proptest::prelude::*;
 use reference::{
     add, angle_between, angle_versine, azimuth, cross, dot, frame, norm, normalized, pearson,
-    scale, sub, versine_between, CylProfile, SplitMix64, SpotProfile,
+    scale, sub, versine_between, CylProfile, Rng, SpotProfile,
 };
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{
@@ -1009,7 +1009,7 @@ impl Histogram {
 /// with SplitMix64 coordinates, histogrammed and tested against the
 /// reference profile's cell masses.
 fn chi2_case(case: Chi2Case, seed: u64, alpha: f64) -> (String, Option<String>) {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Rng::new(seed);
     let mut draw = || [rng.unit(), rng.unit()];
     let n = CHI2_SAMPLES;
     let (hist, expected) = match case {
@@ -1350,7 +1350,7 @@ fn densities_integrate_to_one() {
 /// Sample coordinates for the per-sample checks: seeded uniform pairs,
 /// and every pair of the edge values.
 fn sample_coordinates(seed: u64, n: usize) -> Vec<[f64; 2]> {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Rng::new(seed);
     let mut u: Vec<[f64; 2]> = (0..n).map(|_| [rng.unit(), rng.unit()]).collect();
     for a in EDGE_U {
         for b in EDGE_U {
@@ -1586,7 +1586,7 @@ fn weight_is_power_and_matches_the_attenuation() {
 /// floats of the light's type, and a finer geometric walk) around the
 /// inner/band split, near 0 and near 1.
 fn sorted_coordinates(seed: u64, split: Option<f64>, f32_values: bool) -> Vec<f64> {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Rng::new(seed);
     let mut u: Vec<f64> = (0..88_000)
         .map(|_| {
             if f32_values {

@@ -10,6 +10,10 @@
 //! once for both widths lives in the `widths!` macro, expanded into the
 //! modules `f32_sets` and `f64_sets`.
 
+// SplitMix64, the tests' seeded generator.
+#[path = "common/rng.rs"]
+mod rng;
+
 use core::f64::consts::{PI, TAU};
 use core::ops::RangeInclusive;
 
@@ -18,6 +22,8 @@ use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;
 use spotlight::glam::Vec3;
 use spotlight::{Accuracy, Attenuation, DLightSet, Light, LightId, LightSet, Real};
+
+use rng::Rng;
 
 /// A proptest configuration with `cases` cases and no regression files
 /// (this file must not leave any behind).
@@ -85,56 +91,6 @@ fn perpendiculars(axis: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     };
     let e1 = normalize(cross(axis, helper));
     (e1, cross(axis, e1))
-}
-
-/// SplitMix64.
-#[derive(Clone, Debug)]
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Log-uniform in `[lo, hi)`.
-    fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-        self.range(lo.ln(), hi.ln()).exp()
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-
-    fn sign(&mut self) -> f64 {
-        if self.next() & 1 == 0 {
-            1.0
-        } else {
-            -1.0
-        }
-    }
-
-    fn unit_vector(&mut self) -> [f64; 3] {
-        loop {
-            let v = [0; 3].map(|_| self.range(-1.0, 1.0));
-            let n = norm(v);
-            if n > 0.1 && n <= 1.0 {
-                return scale(v, 1.0 / n);
-            }
-        }
-    }
 }
 
 // ---------------------------------------------------------------------------
@@ -582,7 +538,7 @@ widths! {
         for j in 0..random {
             let mut t = [0; 3].map(|_| rng.unit());
             if j % 3 == 0 {
-                t[rng.below(3)] = if rng.next() & 1 == 0 { 0.0 } else { 1.0 };
+                t[rng.below(3)] = if rng.coin() { 0.0 } else { 1.0 };
             }
             out.push(V::from_array([0, 1, 2].map(|i| lerp(lo[i], hi[i], t[i]))));
         }
@@ -641,12 +597,12 @@ widths! {
     pub(super) fn edge_point(s: &Spec, light: &L, cutoff: F, rng: &mut Rng) -> Option<V> {
         let axis = s.axis();
         let (e1, e2) = perpendiculars(axis);
-        let phi = rng.range(0.0, TAU);
+        let phi = rng.uniform(0.0, TAU);
         let e = add(scale(e1, phi.cos()), scale(e2, phi.sin()));
         let loc = s.location;
-        let across = s.shape != Shape::Point && rng.next() & 1 == 0;
+        let across = s.shape != Shape::Point && rng.coin();
         if across {
-            let d = rng.log_range(0.05, 200.0);
+            let d = rng.log_uniform(0.05, 200.0);
             let found = match s.shape {
                 Shape::Spot { .. } => bisect(
                     light,
@@ -676,7 +632,7 @@ widths! {
             Shape::Cylinder { falloff, .. } => {
                 (add(loc, scale(e, rng.unit().powi(2) * falloff)), axis)
             }
-            Shape::Point => (loc, rng.unit_vector()),
+            Shape::Point => (loc, rng.unit_vector_by_inverse()),
         };
         bisect(
             light,
@@ -695,8 +651,8 @@ widths! {
         if (2..=4).contains(&kind) {
             if let Some(p) = edge_point(s, light, cutoff, rng) {
                 lit.push(p);
-                let r = norm(sub(wide(p), loc)).max(1e-3) * rng.log_range(1e-7, 1e-1);
-                let h = [0; 3].map(|_| r * rng.range(0.1, 1.0));
+                let r = norm(sub(wide(p), loc)).max(1e-3) * rng.log_uniform(1e-7, 1e-1);
+                let h = [0; 3].map(|_| r * rng.uniform(0.1, 1.0));
                 return match kind {
                     // The edge point alone.
                     2 => (p, p),
@@ -704,7 +660,7 @@ widths! {
                     3 => around(wide(p), h),
                     // A small box with the edge point as a corner.
                     _ => {
-                        let q = v(add(wide(p), h.map(|c| c * rng.sign())));
+                        let q = v(add(wide(p), h.map(|c| c * rng.coin_sign())));
                         (p.min(q), p.max(q))
                     }
                 };
@@ -715,37 +671,37 @@ widths! {
             1 => {
                 let axis = s.axis();
                 let (e1, e2) = perpendiculars(axis);
-                let phi = rng.range(0.0, TAU);
+                let phi = rng.uniform(0.0, TAU);
                 let e = add(scale(e1, phi.cos()), scale(e2, phi.sin()));
                 let t = rng.unit() * 1.3 * s.edge_angle();
-                let d = rng.log_range(0.01, 100.0);
+                let d = rng.log_uniform(0.01, 100.0);
                 let p = v(add(loc, scale(add(scale(axis, t.cos()), scale(e, t.sin())), d)));
                 (p, p)
             }
             // A tiny box touching the light's location, or round it.
             5 => {
-                let r = [0; 3].map(|_| rng.log_range(1e-4, 0.1));
+                let r = [0; 3].map(|_| rng.log_uniform(1e-4, 0.1));
                 if rng.below(3) == 0 {
                     around(loc, r)
                 } else {
-                    let (p, q) = (v(loc), v(add(loc, r.map(|c| c * rng.sign()))));
+                    let (p, q) = (v(loc), v(add(loc, r.map(|c| c * rng.coin_sign()))));
                     (p.min(q), p.max(q))
                 }
             }
             // Behind the light.
             6 => {
-                let d = rng.log_range(0.1, 50.0);
-                around(sub(loc, scale(s.axis(), d)), [d * rng.range(0.05, 0.9); 3])
+                let d = rng.log_uniform(0.1, 50.0);
+                around(sub(loc, scale(s.axis(), d)), [d * rng.uniform(0.05, 0.9); 3])
             }
             // Huge.
             7 => around(
-                [0; 3].map(|_| rng.range(-100.0, 100.0)),
-                [0; 3].map(|_| rng.log_range(1e3, 1e6)),
+                [0; 3].map(|_| rng.uniform(-100.0, 100.0)),
+                [0; 3].map(|_| rng.log_uniform(1e3, 1e6)),
             ),
             // Anywhere near the light, of any size.
             _ => {
-                let c = add(loc, scale(rng.unit_vector(), rng.log_range(0.01, 100.0)));
-                around(c, [0; 3].map(|_| rng.log_range(1e-3, 10.0)))
+                let c = add(loc, scale(rng.unit_vector_by_inverse(), rng.log_uniform(0.01, 100.0)));
+                around(c, [0; 3].map(|_| rng.log_uniform(1e-3, 10.0)))
             }
         }
     }
@@ -826,18 +782,18 @@ widths! {
     /// at random; then 512 points anywhere over the floor and up to 25
     /// high, with random normals.
     pub(super) fn scene_points(seed: u64) -> (Vec<V>, Vec<V>) {
-        let mut rng = Rng(seed);
+        let mut rng = Rng::new(seed);
         let (mut points, mut normals) = (Vec::new(), Vec::new());
         for tile in 0..16 {
             let (tx, ty) = (tile % 4, tile / 4);
             for k in 0..256 {
                 let (i, j) = (tx * 16 + k % 16, ty * 16 + k / 16);
-                let x = -64.0 + 2.0 * i as f64 + rng.range(-0.5, 0.5);
-                let y = -64.0 + 2.0 * j as f64 + rng.range(-0.5, 0.5);
-                let z = if rng.below(4) == 0 { rng.range(0.0, 0.5) } else { 0.0 };
+                let x = -64.0 + 2.0 * i as f64 + rng.uniform(-0.5, 0.5);
+                let y = -64.0 + 2.0 * j as f64 + rng.uniform(-0.5, 0.5);
+                let z = if rng.below(4) == 0 { rng.uniform(0.0, 0.5) } else { 0.0 };
                 points.push(v([x, y, z]));
                 normals.push(if rng.below(8) == 0 {
-                    v(rng.unit_vector())
+                    v(rng.unit_vector_by_inverse())
                 } else {
                     V::Z
                 });
@@ -845,11 +801,11 @@ widths! {
         }
         for _ in 0..512 {
             points.push(v([
-                rng.range(-80.0, 80.0),
-                rng.range(-80.0, 80.0),
-                rng.range(-2.0, 25.0),
+                rng.uniform(-80.0, 80.0),
+                rng.uniform(-80.0, 80.0),
+                rng.uniform(-2.0, 25.0),
             ]));
-            normals.push(v(rng.unit_vector()));
+            normals.push(v(rng.unit_vector_by_inverse()));
         }
         (points, normals)
     }
@@ -867,7 +823,7 @@ widths! {
             let (specs, cutoff, boxes, seed) = case;
             let cutoff = F::from_f64(cutoff);
             let (set, lights, _) = build_set(&specs, &vec![[1.0; 3]; specs.len()], cutoff);
-            let mut rng = Rng(seed);
+            let mut rng = Rng::new(seed);
             for (index, kind) in boxes {
                 let j = index.index(specs.len());
                 let mut lit = Vec::new();
@@ -1233,11 +1189,11 @@ widths! {
     #[cfg(feature = "rayon")]
     #[test]
     fn par_intensity_batch_is_intensity_batch_bit_for_bit() {
-        let mut rng = Rng(3);
+        let mut rng = Rng::new(3);
         let n = 40_003;
-        let xs: Vec<F> = (0..n).map(|_| F::from_f64(rng.range(-20.0, 20.0))).collect();
-        let ys: Vec<F> = (0..n).map(|_| F::from_f64(rng.range(-20.0, 20.0))).collect();
-        let zs: Vec<F> = (0..n).map(|_| F::from_f64(rng.range(-20.0, 20.0))).collect();
+        let xs: Vec<F> = (0..n).map(|_| F::from_f64(rng.uniform(-20.0, 20.0))).collect();
+        let ys: Vec<F> = (0..n).map(|_| F::from_f64(rng.uniform(-20.0, 20.0))).collect();
+        let zs: Vec<F> = (0..n).map(|_| F::from_f64(rng.uniform(-20.0, 20.0))).collect();
         let spot = Spot::builder(V::new(0.0, 1.0, 2.0), V::new(0.5, 0.0, -3.0))
             .radius(10.0)
             .falloff(40.0)
@@ -1414,22 +1370,22 @@ fn a_hundred_thousand_lights_pushed_in_any_order_are_culled_correctly() {
     use f32_sets::*;
     const N: usize = 100_000;
     let cutoff = 1.0 / 1024.0;
-    let mut rng = Rng(0x5eed);
+    let mut rng = Rng::new(0x5eed);
     // A 400 × 250 grid, 2 apart, 10 up, pointing down; every kind, with a
     // fade (a finite reach at the cutoff) but for one light in ten.
     let specs: Vec<Spec> = (0..N)
         .map(|k| {
             let (i, j) = (k % 400, k / 400);
             let location = [2.0 * i as f64 - 400.0, 2.0 * j as f64 - 250.0, 10.0];
-            let tilt = [rng.range(-0.5, 0.5), rng.range(-0.5, 0.5), -1.0];
+            let tilt = [rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), -1.0];
             let shape = match k % 3 {
                 0 => Shape::Spot {
-                    radius: round32(rng.log_range(1.0, 40.0)),
-                    falloff: round32(rng.log_range(1.0, 60.0)),
+                    radius: round32(rng.log_uniform(1.0, 40.0)),
+                    falloff: round32(rng.log_uniform(1.0, 60.0)),
                 },
                 1 => Shape::Cylinder {
-                    radius: round32(rng.range(0.0, 1.5)),
-                    falloff: round32(rng.range(0.5, 2.0)),
+                    radius: round32(rng.uniform(0.0, 1.5)),
+                    falloff: round32(rng.uniform(0.5, 2.0)),
                 },
                 _ => Shape::Point,
             };
@@ -1437,7 +1393,7 @@ fn a_hundred_thousand_lights_pushed_in_any_order_are_culled_correctly() {
                 Fade::None
             } else {
                 Fade::Classic {
-                    distance: round32(rng.range(0.5, 3.0)),
+                    distance: round32(rng.uniform(0.5, 3.0)),
                     power: 2.0,
                 }
             };
@@ -1545,19 +1501,19 @@ fn culling_tightness_report() {
         prop::collection::vec(spec(Placement::Scene), 500),
         &mut runner,
     );
-    let mut rng = Rng(0x7157);
+    let mut rng = Rng::new(0x7157);
     let boxes: Vec<(Vec3, Vec3)> = (0..500)
         .map(|k| {
             let c = [
-                rng.range(-70.0, 70.0),
-                rng.range(-70.0, 70.0),
-                rng.range(-1.0, 22.0),
+                rng.uniform(-70.0, 70.0),
+                rng.uniform(-70.0, 70.0),
+                rng.uniform(-1.0, 22.0),
             ];
             let h = if k % 10 == 0 {
                 [0.0; 3]
             } else {
-                let s = rng.log_range(0.01, 20.0);
-                [0; 3].map(|_| s * rng.range(0.25, 1.0))
+                let s = rng.log_uniform(0.01, 20.0);
+                [0; 3].map(|_| s * rng.uniform(0.25, 1.0))
             };
             (v(sub(c, h)), v(add(c, h)))
         })

@@ -166,42 +166,11 @@ pub fn plain_loop(xs: &[f32], ys: &[f32], zs: &[f32], out: &mut [f32]) {
     }
 }
 
-/// A small deterministic generator (SplitMix64), so every run and every
-/// bench sees the same points without a dependency.
-#[derive(Clone, Debug)]
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[0, 1)`.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-    /// Uniform in `[lo, hi)`.
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    /// Log-uniform in `[lo, hi)`, both positive.
-    pub fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-    /// A uniformly distributed unit vector.
-    pub fn direction(&mut self) -> [f64; 3] {
-        let z = self.range(-1.0, 1.0);
-        let phi = self.range(0.0, std::f64::consts::TAU);
-        let s = (1.0 - z * z).sqrt();
-        [s * phi.cos(), s * phi.sin(), z]
-    }
-}
+// The tests' seeded generator (SplitMix64, `tests/common/rng.rs`), so
+// every run and every bench sees the same points without a dependency.
+#[path = "../../tests/common/rng.rs"]
+mod rng;
+pub use rng::Rng;
 
 /// Points in structure-of-arrays form.
 #[derive(Clone, Debug, Default)]
@@ -250,8 +219,8 @@ pub fn plane_points(n: usize, seed: u64) -> Soa {
     let mut rng = Rng::new(seed);
     let mut soa = Soa::default();
     for _ in 0..n {
-        let x = rng.range(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32;
-        let z = rng.range(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32;
+        let x = rng.uniform(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32;
+        let z = rng.uniform(-PLANE_HALF_SIDE, PLANE_HALF_SIDE) as f32;
         soa.push([x, 0.0, z]);
     }
     soa
@@ -265,8 +234,8 @@ pub fn points_at_angle(n: usize, angle_deg: f64, seed: u64) -> Soa {
     let l = PLANE_LIGHT.map(f64::from);
     let mut soa = Soa::default();
     for _ in 0..n {
-        let dist = rng.range(1.0, 100.0);
-        let phi = rng.range(0.0, std::f64::consts::TAU);
+        let dist = rng.uniform(1.0, 100.0);
+        let phi = rng.uniform(0.0, std::f64::consts::TAU);
         let dir = [s * phi.cos(), -c, s * phi.sin()];
         soa.push([0, 1, 2].map(|k| (l[k] + dist * dir[k]) as f32));
     }

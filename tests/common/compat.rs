@@ -2,8 +2,8 @@
 //! light factor (cone factor × distance factor) transcribed in `f64` from
 //! the types' documentation (and the renderers' own sources as the
 //! documentation cites them), without any of the crate's code; the
-//! tolerance of the accuracy tiers adapted to these factors; and a seeded
-//! PRNG (SplitMix64, as in `tests/accuracy.rs`).
+//! tolerance of the accuracy tiers adapted to these factors; and, re-exported,
+//! the tests' seeded PRNG (SplitMix64, `tests/common/rng.rs`).
 //!
 //! Every formula is written in the renderer's own form. Cosines that are
 //! used as values (LuxCore's `1/cos θ`) come from a normalised dot product;
@@ -89,72 +89,11 @@ pub fn offset_at(a: [f64; 3], e: [f64; 3], theta: f64, dist: f64) -> [f64; 3] {
 }
 
 // ---------------------------------------------------------------------------
-// A seeded PRNG (SplitMix64), so every run draws the same samples.
+// The tests' seeded PRNG (SplitMix64), so every run draws the same samples.
 
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1), 53 random bits.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Log-uniform in [lo, hi], both positive.
-    pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp()
-    }
-
-    pub fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-
-    pub fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-
-    pub fn sign(&mut self) -> f64 {
-        if self.chance(0.5) {
-            1.0
-        } else {
-            -1.0
-        }
-    }
-
-    pub fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[self.below(items.len())]
-    }
-
-    /// A uniformly distributed unit vector.
-    pub fn unit_vector(&mut self) -> [f64; 3] {
-        loop {
-            let v = [
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            ];
-            let n2 = dot(v, v);
-            if n2 > 1e-4 && n2 <= 1.0 {
-                return v.map(|c| c / n2.sqrt());
-            }
-        }
-    }
-}
+#[path = "rng.rs"]
+mod rng;
+pub use rng::Rng;
 
 // ---------------------------------------------------------------------------
 // The direction of a point as the formulas need it.

@@ -1,9 +1,10 @@
 //! Independent references for `tests/emission.rs`, written from the model
 //! (README "The model", the emission issue's formulas) without any of the
 //! crate's code: the spot and cylinder profiles in `f64`, Gauss–Legendre
-//! quadrature (nodes computed here by Newton's method), a seeded RNG, the
-//! pooled Pearson statistic of Mitsuba 3's `math::chi2` and the chi-square
-//! survival function from a regularized incomplete gamma function.
+//! quadrature (nodes computed here by Newton's method), the pooled Pearson
+//! statistic of Mitsuba 3's `math::chi2` and the chi-square survival
+//! function from a regularized incomplete gamma function; and, re-exported,
+//! the tests' seeded RNG (`tests/common/rng.rs`).
 #![allow(dead_code)]
 // `!(v < 1.0)` on purpose: NaN is outside the lit region.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -11,55 +12,12 @@
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 // ---------------------------------------------------------------------------
-// Seeded random numbers.
+// Seeded random numbers: the tests' SplitMix64 (Steele, Lea, Flood 2014), a
+// fixed seed giving the same stream on every run and platform.
 
-/// SplitMix64 (Steele, Lea, Flood 2014): a fixed seed gives the same
-/// stream on every run and platform.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform on [0, 1) with 53 random bits.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Uniform on [0, 1) with 24 random bits: exactly an `f32`.
-    pub fn unit_f32(&mut self) -> f32 {
-        (self.next_u64() >> 40) as f32 * (1.0 / (1u32 << 24) as f32)
-    }
-
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// A uniformly distributed unit vector (rejection from the cube).
-    pub fn unit_vector(&mut self) -> [f64; 3] {
-        loop {
-            let v = [
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            ];
-            let n2 = dot(v, v);
-            if n2 > 1e-4 && n2 <= 1.0 {
-                return v.map(|c| c / n2.sqrt());
-            }
-        }
-    }
-}
+#[path = "rng.rs"]
+mod rng;
+pub use rng::Rng;
 
 // ---------------------------------------------------------------------------
 // Small vector helpers.
