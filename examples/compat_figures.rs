@@ -23,9 +23,11 @@
 //! the compat types) with `intensity` at unit distance, where the inverse
 //! square is 1, at points at exact angles in the xz plane.
 
+#[path = "common/output.rs"]
+mod output;
+
 use std::error::Error;
-use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -35,9 +37,6 @@ use spotlight::compat::{
 };
 use spotlight::glam::DVec3;
 use spotlight::{Attenuation, DSpotLight};
-
-/// The output folder when none is given on the command line.
-const DEFAULT_OUT_DIR: &str = "figures";
 
 /// Samples along each curve.
 const SAMPLES: u32 = 960;
@@ -277,12 +276,7 @@ fn narrow(path: &Path) -> Result<(), Box<dyn Error>> {
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let out_dir = PathBuf::from(
-        std::env::args_os()
-            .nth(1)
-            .unwrap_or_else(|| DEFAULT_OUT_DIR.into()),
-    );
-    fs::create_dir_all(&out_dir)?;
+    let out_dir = output::out_dir()?;
     for (file, draw) in [
         (
             "compat_cones.svg",

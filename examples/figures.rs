@@ -36,17 +36,14 @@
 
 #[path = "common/floor.rs"]
 mod floor;
+use floor::output;
 
 use std::error::Error;
-use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use plotters::prelude::*;
 use spotlight::glam::DVec3;
 use spotlight::{DCylinderLight, DPointLight, DSpotLight, FadeRule};
-
-/// The output folder when none is given on the command line.
-const DEFAULT_OUT_DIR: &str = "figures";
 
 /// Samples per degree along each curve: about 2 pixels apart, so the hard
 /// edges (radius == falloff, the 90° cut) look vertical, and the polyline's
@@ -359,12 +356,7 @@ fn render(path: &Path) -> Result<(), Box<dyn Error>> {
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let out_dir = PathBuf::from(
-        std::env::args_os()
-            .nth(1)
-            .unwrap_or_else(|| DEFAULT_OUT_DIR.into()),
-    );
-    fs::create_dir_all(&out_dir)?;
+    let out_dir = output::out_dir()?;
     for figure in figures()? {
         let path = out_dir.join(figure.file);
         plot(&figure, &path)?;

@@ -24,18 +24,16 @@
 //! finally cuts off (flickering once more where the rounded normalisation
 //! brings the cosine back to 1).
 
+#[path = "common/output.rs"]
+mod output;
+
 use std::error::Error;
-use std::fs;
-use std::path::PathBuf;
 
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use spotlight::glam::Vec3;
 use spotlight::SpotLight;
-
-/// The output folder when none is given on the command line.
-const DEFAULT_OUT_DIR: &str = "figures";
 
 /// The cone, in degrees.
 const RADIUS: f32 = 0.001;
@@ -207,10 +205,7 @@ where
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let out_dir = std::env::args()
-        .nth(1)
-        .map_or_else(|| PathBuf::from(DEFAULT_OUT_DIR), PathBuf::from);
-    fs::create_dir_all(&out_dir)?;
+    let out_dir = output::out_dir()?;
     let path = out_dir.join("narrow_cone.svg");
 
     let light = SpotLight::new(Vec3::ZERO, Vec3::Z, RADIUS, FALLOFF, 0.0)?;

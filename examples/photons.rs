@@ -68,18 +68,16 @@
 #[path = "../tests/common/rng.rs"]
 mod rng;
 
+#[path = "common/output.rs"]
+mod output;
+
 use std::error::Error;
-use std::fs::{self, File};
-use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use plotters::prelude::*;
 use spotlight::glam::Vec3;
 use spotlight::{Emission, SpotLight};
-
-/// The output folder when none is given on the command line.
-const DEFAULT_OUT_DIR: &str = "figures";
 
 /// The light, as in the module documentation.
 const LOCATION: Vec3 = Vec3::new(0.0, 0.0, 10.0);
@@ -255,18 +253,7 @@ fn write_pair(path: &Path, left: &[f64], right: &[f64], top: f64) -> Result<(), 
             }
         }
     }
-    let mut encoder = png::Encoder::new(
-        BufWriter::new(File::create(path)?),
-        width as u32,
-        height as u32,
-    );
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_compression(png::Compression::High);
-    let mut writer = encoder.write_header()?;
-    writer.write_image_data(&rgb)?;
-    writer.finish()?;
-    Ok(())
+    output::write_png(path, width, height, &rgb, output::Compression::High)
 }
 
 /// Draws the θ histogram (a density per degree, one value per bin) against
@@ -337,12 +324,7 @@ fn plot_theta(
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let out_dir = PathBuf::from(
-        std::env::args_os()
-            .nth(1)
-            .unwrap_or_else(|| DEFAULT_OUT_DIR.into()),
-    );
-    fs::create_dir_all(&out_dir)?;
+    let out_dir = output::out_dir()?;
 
     let light = SpotLight::builder(LOCATION, POINT_AT)
         .radius(RADIUS_DEG)

@@ -47,19 +47,16 @@
 #[path = "../tests/common/rng.rs"]
 mod rng;
 
+#[path = "common/output.rs"]
+mod output;
+
 use std::error::Error;
-use std::fs::{self, File};
-use std::io::BufWriter;
-use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use spotlight::glam::Vec3;
 use spotlight::{CylinderLight, Light, LightSet, SpotLight};
 
 use rng::Rng;
-
-/// The output folder when none is given on the command line.
-const DEFAULT_OUT_DIR: &str = "figures";
 
 /// The image's side in pixels.
 const SIZE: usize = 1024;
@@ -250,22 +247,6 @@ fn ramp(t: f32) -> [u8; 3] {
     [0, 1, 2].map(|c| (a[c] + (b[c] - a[c]) * f).round() as u8)
 }
 
-/// Writes an 8-bit RGB PNG, `rgb` row by row.
-fn write_png(path: &Path, width: usize, height: usize, rgb: &[u8]) -> Result<(), Box<dyn Error>> {
-    let mut encoder = png::Encoder::new(
-        BufWriter::new(File::create(path)?),
-        width as u32,
-        height as u32,
-    );
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_compression(png::Compression::High);
-    let mut writer = encoder.write_header()?;
-    writer.write_image_data(rgb)?;
-    writer.finish()?;
-    Ok(())
-}
-
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
@@ -275,12 +256,7 @@ fn ns_per(d: Duration, n: usize) -> f64 {
 }
 
 fn main() -> Result<(), Box<dyn Error>> {
-    let out_dir = PathBuf::from(
-        std::env::args_os()
-            .nth(1)
-            .unwrap_or_else(|| DEFAULT_OUT_DIR.into()),
-    );
-    fs::create_dir_all(&out_dir)?;
+    let out_dir = output::out_dir()?;
 
     let lights = stage()?;
     let start = Instant::now();
@@ -376,7 +352,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         rgb[i..i + 3].copy_from_slice(&s.to_array().map(tone_map));
     }
     let path = out_dir.join("stage.png");
-    write_png(&path, SIZE, SIZE, &rgb)?;
+    output::write_png(&path, SIZE, SIZE, &rgb, output::Compression::High)?;
     println!("{}", path.display());
 
     for row in 0..SIZE {
@@ -387,7 +363,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         }
     }
     let path = out_dir.join("stage_heat.png");
-    write_png(&path, SIZE, SIZE, &rgb)?;
+    output::write_png(&path, SIZE, SIZE, &rgb, output::Compression::High)?;
     println!(
         "{} (0 to {max_listed} lights listed per tile)",
         path.display()

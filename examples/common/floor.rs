@@ -7,9 +7,12 @@
 //! colour map.
 #![allow(dead_code)] // each example uses its own part
 
+// The examples' PNG writer; `figures.rs` reaches it through this module
+// (loading output.rs a second time there would be clippy's duplicate_mod).
+#[path = "output.rs"]
+pub mod output;
+
 use std::error::Error;
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use spotlight::glam::Vec3;
@@ -96,20 +99,11 @@ pub fn warm(value: f32) -> [u8; 3] {
 }
 
 /// Writes one value per pixel (row-major, [`IMAGE_SIZE`]) through the
-/// colour map as an 8-bit RGB PNG.
+/// colour map as an 8-bit RGB PNG (png's default compression, `Balanced`,
+/// at which `doc/figures/oblique_spot.png` was written).
 pub fn write_png(path: &Path, values: &[f32]) -> Result<(), Box<dyn Error>> {
     let (width, height) = IMAGE_SIZE;
     assert_eq!(values.len(), width * height, "one value per pixel");
     let rgb: Vec<u8> = values.iter().flat_map(|&v| warm(v)).collect();
-    let mut encoder = png::Encoder::new(
-        BufWriter::new(File::create(path)?),
-        width as u32,
-        height as u32,
-    );
-    encoder.set_color(png::ColorType::Rgb);
-    encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header()?;
-    writer.write_image_data(&rgb)?;
-    writer.finish()?;
-    Ok(())
+    output::write_png(path, width, height, &rgb, output::Compression::Balanced)
 }
