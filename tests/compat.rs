@@ -1589,6 +1589,14 @@ fn assert_err<T: std::fmt::Debug>(
     );
 }
 
+/// `call => Kind(parameter, value);` rows: each constructor call must be
+/// the error `Kind` naming `parameter` with `value` (see [`assert_err`]).
+macro_rules! assert_errors {
+    ($($call:expr => $kind:ident($parameter:literal, $value:expr);)*) => {
+        $(assert_err($call, Kind::$kind, $parameter, $value);)*
+    };
+}
+
 const L: Vec3 = Vec3::new(1.0, 2.0, 3.0);
 const P: Vec3 = Vec3::new(1.0, 2.0, 0.0);
 const DL: DVec3 = DVec3::new(1.0, 2.0, 3.0);
@@ -1598,61 +1606,17 @@ const INF: f32 = f32::INFINITY;
 
 #[test]
 fn mitsuba_errors() {
-    use Kind::*;
-    assert_err(
-        MitsubaSpot::new(L, P, 0.0, 0.0),
-        NotPositive,
-        "cutoff_angle",
-        0.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, -10.0, 0.0),
-        NotPositive,
-        "cutoff_angle",
-        -10.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 90.5, 10.0),
-        OutOfRange,
-        "cutoff_angle",
-        90.5,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 20.0, 21.0),
-        OutOfRange,
-        "beam_width",
-        21.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 20.0, -1.0),
-        OutOfRange,
-        "beam_width",
-        -1.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, NAN, 1.0),
-        NonFinite,
-        "cutoff_angle",
-        f64::NAN,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 20.0, INF),
-        NonFinite,
-        "beam_width",
-        f64::INFINITY,
-    );
-    assert_err(
-        DMitsubaSpot::new(DL, DP, 20.0, f64::NAN),
-        NonFinite,
-        "beam_width",
-        f64::NAN,
-    );
-    assert_err(
-        DMitsubaSpot::new(DL, DP, 90.0 + 1e-12, 1.0),
-        OutOfRange,
-        "cutoff_angle",
-        90.0 + 1e-12,
-    );
+    assert_errors! {
+        MitsubaSpot::new(L, P, 0.0, 0.0) => NotPositive("cutoff_angle", 0.0);
+        MitsubaSpot::new(L, P, -10.0, 0.0) => NotPositive("cutoff_angle", -10.0);
+        MitsubaSpot::new(L, P, 90.5, 10.0) => OutOfRange("cutoff_angle", 90.5);
+        MitsubaSpot::new(L, P, 20.0, 21.0) => OutOfRange("beam_width", 21.0);
+        MitsubaSpot::new(L, P, 20.0, -1.0) => OutOfRange("beam_width", -1.0);
+        MitsubaSpot::new(L, P, NAN, 1.0) => NonFinite("cutoff_angle", f64::NAN);
+        MitsubaSpot::new(L, P, 20.0, INF) => NonFinite("beam_width", f64::INFINITY);
+        DMitsubaSpot::new(DL, DP, 20.0, f64::NAN) => NonFinite("beam_width", f64::NAN);
+        DMitsubaSpot::new(DL, DP, 90.0 + 1e-12, 1.0) => OutOfRange("cutoff_angle", 90.0 + 1e-12);
+    }
     // The edges of the valid ranges are valid.
     assert!(MitsubaSpot::new(L, P, 90.0, 90.0).is_ok());
     assert!(MitsubaSpot::new(L, P, 1e-30, 0.0).is_ok());
@@ -1660,334 +1624,95 @@ fn mitsuba_errors() {
 
 #[test]
 fn cycles_errors() {
-    use Kind::*;
-    assert_err(
-        CyclesSpot::new(L, P, 0.0, 0.5),
-        NotPositive,
-        "spot_size",
-        0.0,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, -1.0, 0.5),
-        NotPositive,
-        "spot_size",
-        -1.0,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 3.2, 0.5),
-        OutOfRange,
-        "spot_size",
-        f64::from(3.2f32),
-    );
-    assert_err(
-        DCyclesSpot::new(DL, DP, 3.2, 0.5),
-        OutOfRange,
-        "spot_size",
-        3.2,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 1.0, 1.5),
-        OutOfRange,
-        "spot_blend",
-        1.5,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 1.0, -0.25),
-        OutOfRange,
-        "spot_blend",
-        -0.25,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, NAN, 0.5),
-        NonFinite,
-        "spot_size",
-        f64::NAN,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 1.0, -INF),
-        NonFinite,
-        "spot_blend",
-        f64::NEG_INFINITY,
-    );
+    assert_errors! {
+        CyclesSpot::new(L, P, 0.0, 0.5) => NotPositive("spot_size", 0.0);
+        CyclesSpot::new(L, P, -1.0, 0.5) => NotPositive("spot_size", -1.0);
+        CyclesSpot::new(L, P, 3.2, 0.5) => OutOfRange("spot_size", f64::from(3.2f32));
+        DCyclesSpot::new(DL, DP, 3.2, 0.5) => OutOfRange("spot_size", 3.2);
+        CyclesSpot::new(L, P, 1.0, 1.5) => OutOfRange("spot_blend", 1.5);
+        CyclesSpot::new(L, P, 1.0, -0.25) => OutOfRange("spot_blend", -0.25);
+        CyclesSpot::new(L, P, NAN, 0.5) => NonFinite("spot_size", f64::NAN);
+        CyclesSpot::new(L, P, 1.0, -INF) => NonFinite("spot_blend", f64::NEG_INFINITY);
+    }
     assert!(DCyclesSpot::new(DL, DP, PI, 1.0).is_ok());
     assert!(DCyclesSpot::new(DL, DP, 1.0, 0.0).is_ok());
 }
 
 #[test]
 fn luxcore_errors() {
-    use Kind::*;
-    assert_err(
-        LuxCoreSpot::new(L, P, 0.0, 5.0),
-        NotPositive,
-        "cone_angle",
-        0.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, -30.0, 5.0),
-        NotPositive,
-        "cone_angle",
-        -30.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, 91.0, 5.0),
-        OutOfRange,
-        "cone_angle",
-        91.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, 30.0, -5.0),
-        Negative,
-        "cone_delta_angle",
-        -5.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, NAN, 5.0),
-        NonFinite,
-        "cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DLuxCoreSpot::new(DL, DP, 30.0, f64::INFINITY),
-        NonFinite,
-        "cone_delta_angle",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        LuxCoreSpot::new(L, P, 0.0, 5.0) => NotPositive("cone_angle", 0.0);
+        LuxCoreSpot::new(L, P, -30.0, 5.0) => NotPositive("cone_angle", -30.0);
+        LuxCoreSpot::new(L, P, 91.0, 5.0) => OutOfRange("cone_angle", 91.0);
+        LuxCoreSpot::new(L, P, 30.0, -5.0) => Negative("cone_delta_angle", -5.0);
+        LuxCoreSpot::new(L, P, NAN, 5.0) => NonFinite("cone_angle", f64::NAN);
+        DLuxCoreSpot::new(DL, DP, 30.0, f64::INFINITY) => NonFinite("cone_delta_angle", f64::INFINITY);
+    }
     // A delta above the cone angle is allowed.
     assert!(LuxCoreSpot::new(L, P, 30.0, 100.0).is_ok());
 }
 
 #[test]
 fn pbrt_errors() {
-    use Kind::*;
-    assert_err(
-        PbrtSpot::new(L, P, 0.0, 0.0),
-        NotPositive,
-        "cone_angle",
-        0.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 95.0, 5.0),
-        OutOfRange,
-        "cone_angle",
-        95.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 30.0, 31.0),
-        OutOfRange,
-        "cone_delta_angle",
-        31.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 30.0, -1.0),
-        OutOfRange,
-        "cone_delta_angle",
-        -1.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 30.0, NAN),
-        NonFinite,
-        "cone_delta_angle",
-        f64::NAN,
-    );
-    assert_err(
-        Pbrt3Spot::new(L, P, -1.0, 0.0),
-        NotPositive,
-        "cone_angle",
-        -1.0,
-    );
-    assert_err(
-        Pbrt3Spot::new(L, P, 90.001, 5.0),
-        OutOfRange,
-        "cone_angle",
-        f64::from(90.001f32),
-    );
-    assert_err(
-        Pbrt3Spot::new(L, P, 30.0, 30.5),
-        OutOfRange,
-        "cone_delta_angle",
-        30.5,
-    );
-    assert_err(
-        DPbrt3Spot::new(DL, DP, f64::NAN, 1.0),
-        NonFinite,
-        "cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DPbrtSpot::new(DL, DP, 10.0, -1e-300),
-        OutOfRange,
-        "cone_delta_angle",
-        -1e-300,
-    );
+    assert_errors! {
+        PbrtSpot::new(L, P, 0.0, 0.0) => NotPositive("cone_angle", 0.0);
+        PbrtSpot::new(L, P, 95.0, 5.0) => OutOfRange("cone_angle", 95.0);
+        PbrtSpot::new(L, P, 30.0, 31.0) => OutOfRange("cone_delta_angle", 31.0);
+        PbrtSpot::new(L, P, 30.0, -1.0) => OutOfRange("cone_delta_angle", -1.0);
+        PbrtSpot::new(L, P, 30.0, NAN) => NonFinite("cone_delta_angle", f64::NAN);
+        Pbrt3Spot::new(L, P, -1.0, 0.0) => NotPositive("cone_angle", -1.0);
+        Pbrt3Spot::new(L, P, 90.001, 5.0) => OutOfRange("cone_angle", f64::from(90.001f32));
+        Pbrt3Spot::new(L, P, 30.0, 30.5) => OutOfRange("cone_delta_angle", 30.5);
+        DPbrt3Spot::new(DL, DP, f64::NAN, 1.0) => NonFinite("cone_angle", f64::NAN);
+        DPbrtSpot::new(DL, DP, 10.0, -1e-300) => OutOfRange("cone_delta_angle", -1e-300);
+    }
     assert!(PbrtSpot::new(L, P, 90.0, 90.0).is_ok());
     assert!(Pbrt3Spot::new(L, P, 90.0, 0.0).is_ok());
 }
 
 #[test]
 fn gltf_errors() {
-    use Kind::*;
-    assert_err(
-        GltfSpot::new(L, P, 0.0, 0.0, None),
-        NotPositive,
-        "outer_cone_angle",
-        0.0,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.0, -0.5, None),
-        NotPositive,
-        "outer_cone_angle",
-        -0.5,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.0, 1.6, None),
-        OutOfRange,
-        "outer_cone_angle",
-        f64::from(1.6f32),
-    );
-    assert_err(
-        DGltfSpot::new(DL, DP, 0.0, 1.6, None),
-        OutOfRange,
-        "outer_cone_angle",
-        1.6,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.5, 0.25, None),
-        OutOfRange,
-        "inner_cone_angle",
-        0.5,
-    );
-    assert_err(
-        GltfSpot::new(L, P, -0.1, 0.25, None),
-        OutOfRange,
-        "inner_cone_angle",
-        f64::from(-0.1f32),
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.1, 0.25, Some(0.0)),
-        NotPositive,
-        "range",
-        0.0,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.1, 0.25, Some(-2.0)),
-        NotPositive,
-        "range",
-        -2.0,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.1, 0.25, Some(NAN)),
-        NonFinite,
-        "range",
-        f64::NAN,
-    );
-    assert_err(
-        GltfSpot::new(L, P, NAN, 0.25, None),
-        NonFinite,
-        "inner_cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DGltfSpot::new(DL, DP, 0.1, f64::INFINITY, None),
-        NonFinite,
-        "outer_cone_angle",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        GltfSpot::new(L, P, 0.0, 0.0, None) => NotPositive("outer_cone_angle", 0.0);
+        GltfSpot::new(L, P, 0.0, -0.5, None) => NotPositive("outer_cone_angle", -0.5);
+        GltfSpot::new(L, P, 0.0, 1.6, None) => OutOfRange("outer_cone_angle", f64::from(1.6f32));
+        DGltfSpot::new(DL, DP, 0.0, 1.6, None) => OutOfRange("outer_cone_angle", 1.6);
+        GltfSpot::new(L, P, 0.5, 0.25, None) => OutOfRange("inner_cone_angle", 0.5);
+        GltfSpot::new(L, P, -0.1, 0.25, None) => OutOfRange("inner_cone_angle", f64::from(-0.1f32));
+        GltfSpot::new(L, P, 0.1, 0.25, Some(0.0)) => NotPositive("range", 0.0);
+        GltfSpot::new(L, P, 0.1, 0.25, Some(-2.0)) => NotPositive("range", -2.0);
+        GltfSpot::new(L, P, 0.1, 0.25, Some(NAN)) => NonFinite("range", f64::NAN);
+        GltfSpot::new(L, P, NAN, 0.25, None) => NonFinite("inner_cone_angle", f64::NAN);
+        DGltfSpot::new(DL, DP, 0.1, f64::INFINITY, None) => NonFinite("outer_cone_angle", f64::INFINITY);
+    }
     assert!(DGltfSpot::new(DL, DP, FRAC_PI_2, FRAC_PI_2, Some(1.0)).is_ok());
 }
 
 #[test]
 fn three_errors() {
-    use Kind::*;
-    assert_err(
-        ThreeSpot::new(L, P, 0.0, 0.0, 2.0, 0.0),
-        NotPositive,
-        "angle",
-        0.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, -1.0, 0.0, 2.0, 0.0),
-        NotPositive,
-        "angle",
-        -1.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.6, 0.0, 2.0, 0.0),
-        OutOfRange,
-        "angle",
-        f64::from(1.6f32),
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 1.5, 2.0, 0.0),
-        OutOfRange,
-        "penumbra",
-        1.5,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, -0.5, 2.0, 0.0),
-        OutOfRange,
-        "penumbra",
-        -0.5,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 0.5, -2.0, 0.0),
-        Negative,
-        "decay",
-        -2.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 0.5, 2.0, -1.0),
-        Negative,
-        "distance",
-        -1.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 0.5, NAN, 0.0),
-        NonFinite,
-        "decay",
-        f64::NAN,
-    );
-    assert_err(
-        DThreeSpot::new(DL, DP, 1.0, 0.5, 2.0, f64::INFINITY),
-        NonFinite,
-        "distance",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        ThreeSpot::new(L, P, 0.0, 0.0, 2.0, 0.0) => NotPositive("angle", 0.0);
+        ThreeSpot::new(L, P, -1.0, 0.0, 2.0, 0.0) => NotPositive("angle", -1.0);
+        ThreeSpot::new(L, P, 1.6, 0.0, 2.0, 0.0) => OutOfRange("angle", f64::from(1.6f32));
+        ThreeSpot::new(L, P, 1.0, 1.5, 2.0, 0.0) => OutOfRange("penumbra", 1.5);
+        ThreeSpot::new(L, P, 1.0, -0.5, 2.0, 0.0) => OutOfRange("penumbra", -0.5);
+        ThreeSpot::new(L, P, 1.0, 0.5, -2.0, 0.0) => Negative("decay", -2.0);
+        ThreeSpot::new(L, P, 1.0, 0.5, 2.0, -1.0) => Negative("distance", -1.0);
+        ThreeSpot::new(L, P, 1.0, 0.5, NAN, 0.0) => NonFinite("decay", f64::NAN);
+        DThreeSpot::new(DL, DP, 1.0, 0.5, 2.0, f64::INFINITY) => NonFinite("distance", f64::INFINITY);
+    }
     assert!(DThreeSpot::new(DL, DP, FRAC_PI_2, 1.0, 0.0, 0.0).is_ok());
 }
 
 #[test]
 fn filament_errors() {
-    use Kind::*;
-    assert_err(
-        FilamentSpot::new(L, P, NAN, 0.5, 10.0),
-        NonFinite,
-        "inner",
-        f64::NAN,
-    );
-    assert_err(
-        FilamentSpot::new(L, P, 0.1, INF, 10.0),
-        NonFinite,
-        "outer",
-        f64::INFINITY,
-    );
-    assert_err(
-        FilamentSpot::new(L, P, 0.1, 0.5, 0.0),
-        NotPositive,
-        "falloff",
-        0.0,
-    );
-    assert_err(
-        FilamentSpot::new(L, P, 0.1, 0.5, -3.0),
-        NotPositive,
-        "falloff",
-        -3.0,
-    );
-    assert_err(
-        DFilamentSpot::new(DL, DP, 0.1, 0.5, f64::NAN),
-        NonFinite,
-        "falloff",
-        f64::NAN,
-    );
+    assert_errors! {
+        FilamentSpot::new(L, P, NAN, 0.5, 10.0) => NonFinite("inner", f64::NAN);
+        FilamentSpot::new(L, P, 0.1, INF, 10.0) => NonFinite("outer", f64::INFINITY);
+        FilamentSpot::new(L, P, 0.1, 0.5, 0.0) => NotPositive("falloff", 0.0);
+        FilamentSpot::new(L, P, 0.1, 0.5, -3.0) => NotPositive("falloff", -3.0);
+        DFilamentSpot::new(DL, DP, 0.1, 0.5, f64::NAN) => NonFinite("falloff", f64::NAN);
+    }
     // Out-of-range angles are Filament's clamps, not errors.
     assert!(FilamentSpot::new(L, P, -7.0, 100.0, 1.0).is_ok());
     assert!(FilamentSpot::new(L, P, 0.0, 0.0, 1.0).is_ok());
@@ -1995,164 +1720,47 @@ fn filament_errors() {
 
 #[test]
 fn bevy_errors() {
-    use Kind::*;
-    assert_err(
-        BevySpot::new(L, P, 0.0, -0.1, 20.0),
-        OutOfRange,
-        "outer_angle",
-        f64::from(-0.1f32),
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, 1.6, 20.0),
-        OutOfRange,
-        "outer_angle",
-        f64::from(1.6f32),
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.5, 0.25, 20.0),
-        OutOfRange,
-        "inner_angle",
-        0.5,
-    );
-    assert_err(
-        BevySpot::new(L, P, -0.5, 0.25, 20.0),
-        OutOfRange,
-        "inner_angle",
-        -0.5,
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, 0.25, 0.0),
-        NotPositive,
-        "range",
-        0.0,
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, 0.25, -20.0),
-        NotPositive,
-        "range",
-        -20.0,
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, NAN, 20.0),
-        NonFinite,
-        "outer_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DBevySpot::new(DL, DP, f64::NAN, 0.25, 20.0),
-        NonFinite,
-        "inner_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DBevySpot::new(DL, DP, 0.0, 0.25, f64::INFINITY),
-        NonFinite,
-        "range",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        BevySpot::new(L, P, 0.0, -0.1, 20.0) => OutOfRange("outer_angle", f64::from(-0.1f32));
+        BevySpot::new(L, P, 0.0, 1.6, 20.0) => OutOfRange("outer_angle", f64::from(1.6f32));
+        BevySpot::new(L, P, 0.5, 0.25, 20.0) => OutOfRange("inner_angle", 0.5);
+        BevySpot::new(L, P, -0.5, 0.25, 20.0) => OutOfRange("inner_angle", -0.5);
+        BevySpot::new(L, P, 0.0, 0.25, 0.0) => NotPositive("range", 0.0);
+        BevySpot::new(L, P, 0.0, 0.25, -20.0) => NotPositive("range", -20.0);
+        BevySpot::new(L, P, 0.0, NAN, 20.0) => NonFinite("outer_angle", f64::NAN);
+        DBevySpot::new(DL, DP, f64::NAN, 0.25, 20.0) => NonFinite("inner_angle", f64::NAN);
+        DBevySpot::new(DL, DP, 0.0, 0.25, f64::INFINITY) => NonFinite("range", f64::INFINITY);
+    }
     assert!(BevySpot::new(L, P, 0.0, 0.0, 1.0).is_ok());
 }
 
 #[test]
 fn unreal_errors() {
-    use Kind::*;
-    assert_err(
-        UnrealSpot::new(L, P, NAN, 45.0, 1000.0),
-        NonFinite,
-        "inner_cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        UnrealSpot::new(L, P, 0.0, -INF, 1000.0),
-        NonFinite,
-        "outer_cone_angle",
-        f64::NEG_INFINITY,
-    );
-    assert_err(
-        UnrealSpot::new(L, P, 0.0, 45.0, 0.0),
-        NotPositive,
-        "attenuation_radius",
-        0.0,
-    );
-    assert_err(
-        UnrealSpot::new(L, P, 0.0, 45.0, -5.0),
-        NotPositive,
-        "attenuation_radius",
-        -5.0,
-    );
-    assert_err(
-        DUnrealSpot::new(DL, DP, 0.0, 45.0, f64::NAN),
-        NonFinite,
-        "attenuation_radius",
-        f64::NAN,
-    );
+    assert_errors! {
+        UnrealSpot::new(L, P, NAN, 45.0, 1000.0) => NonFinite("inner_cone_angle", f64::NAN);
+        UnrealSpot::new(L, P, 0.0, -INF, 1000.0) => NonFinite("outer_cone_angle", f64::NEG_INFINITY);
+        UnrealSpot::new(L, P, 0.0, 45.0, 0.0) => NotPositive("attenuation_radius", 0.0);
+        UnrealSpot::new(L, P, 0.0, 45.0, -5.0) => NotPositive("attenuation_radius", -5.0);
+        DUnrealSpot::new(DL, DP, 0.0, 45.0, f64::NAN) => NonFinite("attenuation_radius", f64::NAN);
+    }
     // Out-of-range angles are Unreal's clamps, not errors.
     assert!(UnrealSpot::new(L, P, 120.0, -40.0, 10.0).is_ok());
 }
 
 #[test]
 fn godot_errors() {
-    use Kind::*;
-    assert_err(
-        GodotSpot::new(L, P, 0.0, 1.0, 5.0, 1.0),
-        NotPositive,
-        "spot_angle",
-        0.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, -45.0, 1.0, 5.0, 1.0),
-        NotPositive,
-        "spot_angle",
-        -45.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 120.0, 1.0, 5.0, 1.0),
-        OutOfRange,
-        "spot_angle",
-        120.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 0.0, 5.0, 1.0),
-        NotPositive,
-        "spot_attenuation",
-        0.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, -1.0, 5.0, 1.0),
-        NotPositive,
-        "spot_attenuation",
-        -1.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 1.0, 0.0, 1.0),
-        NotPositive,
-        "range",
-        0.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 1.0, -5.0, 1.0),
-        NotPositive,
-        "range",
-        -5.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 1.0, 5.0, -1.0),
-        Negative,
-        "attenuation",
-        -1.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, NAN, 5.0, 1.0),
-        NonFinite,
-        "spot_attenuation",
-        f64::NAN,
-    );
-    assert_err(
-        DGodotSpot::new(DL, DP, 45.0, 1.0, 5.0, f64::INFINITY),
-        NonFinite,
-        "attenuation",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        GodotSpot::new(L, P, 0.0, 1.0, 5.0, 1.0) => NotPositive("spot_angle", 0.0);
+        GodotSpot::new(L, P, -45.0, 1.0, 5.0, 1.0) => NotPositive("spot_angle", -45.0);
+        GodotSpot::new(L, P, 120.0, 1.0, 5.0, 1.0) => OutOfRange("spot_angle", 120.0);
+        GodotSpot::new(L, P, 45.0, 0.0, 5.0, 1.0) => NotPositive("spot_attenuation", 0.0);
+        GodotSpot::new(L, P, 45.0, -1.0, 5.0, 1.0) => NotPositive("spot_attenuation", -1.0);
+        GodotSpot::new(L, P, 45.0, 1.0, 0.0, 1.0) => NotPositive("range", 0.0);
+        GodotSpot::new(L, P, 45.0, 1.0, -5.0, 1.0) => NotPositive("range", -5.0);
+        GodotSpot::new(L, P, 45.0, 1.0, 5.0, -1.0) => Negative("attenuation", -1.0);
+        GodotSpot::new(L, P, 45.0, NAN, 5.0, 1.0) => NonFinite("spot_attenuation", f64::NAN);
+        DGodotSpot::new(DL, DP, 45.0, 1.0, 5.0, f64::INFINITY) => NonFinite("attenuation", f64::INFINITY);
+    }
     assert!(GodotSpot::new(L, P, 90.0, 1.0, 5.0, 0.0).is_ok());
 }
 
