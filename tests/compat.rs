@@ -187,24 +187,34 @@ configure!(
 
 type Light<F, P> = Box<dyn Attenuation<Real = F, Point = P>>;
 
+/// The constructor's light at the tier and kernel, boxed; or its error.
 fn boxed<L>(
     light: Result<L, Error>,
     accuracy: Accuracy,
     kernel: Option<Kernel>,
-) -> Light<L::Real, L::Point>
+) -> Result<Light<L::Real, L::Point>, Error>
 where
     L: Configure + Attenuation + 'static,
 {
-    Box::new(light.expect("valid parameters").configure(accuracy, kernel))
+    Ok(Box::new(light?.configure(accuracy, kernel)))
 }
 
-/// `$name(case, accuracy, kernel)`: the case's light as the crate's
-/// `$F` type, the parameters converted with `as $F`.
+/// `$try_name(case, accuracy, kernel)`: the case's light as the crate's
+/// `$F` type (the parameters converted with `as $F`), or the constructor's
+/// error; `$name(case, accuracy, kernel)`: the light of valid parameters.
 macro_rules! light_builder {
-    ($name:ident, $F:ty, $V:ident, $conv:ident,
+    ($name:ident, $try_name:ident, $F:ty, $V:ident, $conv:ident,
      $Mitsuba:ident, $Cycles:ident, $LuxCore:ident, $Pbrt:ident, $Pbrt3:ident, $Gltf:ident,
      $Three:ident, $Filament:ident, $Bevy:ident, $Unreal:ident, $Godot:ident) => {
         fn $name(case: &Case, accuracy: Accuracy, kernel: Option<Kernel>) -> Light<$F, $V> {
+            $try_name(case, accuracy, kernel).expect("valid parameters")
+        }
+
+        fn $try_name(
+            case: &Case,
+            accuracy: Accuracy,
+            kernel: Option<Kernel>,
+        ) -> Result<Light<$F, $V>, Error> {
             let (l, p) = ($conv(case.location), $conv(case.point_at));
             let (a, k) = (accuracy, kernel);
             match case.params {
@@ -333,6 +343,7 @@ macro_rules! light_builder {
 
 light_builder!(
     light32,
+    try_light32,
     f32,
     Vec3,
     vec3,
@@ -350,6 +361,7 @@ light_builder!(
 );
 light_builder!(
     light64,
+    try_light64,
     f64,
     DVec3,
     dvec3,
@@ -1814,114 +1826,10 @@ fn every_profile_rejects_no_axis_and_non_finite_positions() {
 
 /// Builds the case's light (`f32` or `f64`), keeping only the error.
 fn build_result(case: &Case, f32_inputs: bool) -> Result<(), Error> {
-    macro_rules! build {
-        ($conv:ident, $F:ty, $Mitsuba:ident, $Cycles:ident, $LuxCore:ident, $Pbrt:ident, $Pbrt3:ident,
-         $Gltf:ident, $Three:ident, $Filament:ident, $Bevy:ident, $Unreal:ident, $Godot:ident) => {{
-            let (l, p) = ($conv(case.location), $conv(case.point_at));
-            match case.params {
-                Params::Mitsuba {
-                    cutoff_angle: a,
-                    beam_width: b,
-                } => $Mitsuba::new(l, p, a as $F, b as $F).map(drop),
-                Params::Cycles {
-                    spot_size: a,
-                    spot_blend: b,
-                } => $Cycles::new(l, p, a as $F, b as $F).map(drop),
-                Params::LuxCore {
-                    cone_angle: a,
-                    cone_delta_angle: b,
-                } => $LuxCore::new(l, p, a as $F, b as $F).map(drop),
-                Params::Pbrt {
-                    cone_angle: a,
-                    cone_delta_angle: b,
-                } => $Pbrt::new(l, p, a as $F, b as $F).map(drop),
-                Params::Pbrt3 {
-                    cone_angle: a,
-                    cone_delta_angle: b,
-                } => $Pbrt3::new(l, p, a as $F, b as $F).map(drop),
-                Params::Gltf {
-                    inner_cone_angle: a,
-                    outer_cone_angle: b,
-                    range,
-                } => $Gltf::new(l, p, a as $F, b as $F, range.map(|r| r as $F)).map(drop),
-                Params::Three {
-                    angle,
-                    penumbra,
-                    decay,
-                    distance,
-                } => $Three::new(
-                    l,
-                    p,
-                    angle as $F,
-                    penumbra as $F,
-                    decay as $F,
-                    distance as $F,
-                )
-                .map(drop),
-                Params::Filament {
-                    inner,
-                    outer,
-                    falloff,
-                } => $Filament::new(l, p, inner as $F, outer as $F, falloff as $F).map(drop),
-                Params::Bevy {
-                    inner_angle,
-                    outer_angle,
-                    range,
-                } => $Bevy::new(l, p, inner_angle as $F, outer_angle as $F, range as $F).map(drop),
-                Params::Unreal {
-                    inner_cone_angle: a,
-                    outer_cone_angle: b,
-                    attenuation_radius: r,
-                } => $Unreal::new(l, p, a as $F, b as $F, r as $F).map(drop),
-                Params::Godot {
-                    spot_angle,
-                    spot_attenuation,
-                    range,
-                    attenuation,
-                } => $Godot::new(
-                    l,
-                    p,
-                    spot_angle as $F,
-                    spot_attenuation as $F,
-                    range as $F,
-                    attenuation as $F,
-                )
-                .map(drop),
-            }
-        }};
-    }
     if f32_inputs {
-        build!(
-            vec3,
-            f32,
-            MitsubaSpot,
-            CyclesSpot,
-            LuxCoreSpot,
-            PbrtSpot,
-            Pbrt3Spot,
-            GltfSpot,
-            ThreeSpot,
-            FilamentSpot,
-            BevySpot,
-            UnrealSpot,
-            GodotSpot
-        )
+        try_light32(case, Accuracy::Precise, None).map(drop)
     } else {
-        build!(
-            dvec3,
-            f64,
-            DMitsubaSpot,
-            DCyclesSpot,
-            DLuxCoreSpot,
-            DPbrtSpot,
-            DPbrt3Spot,
-            DGltfSpot,
-            DThreeSpot,
-            DFilamentSpot,
-            DBevySpot,
-            DUnrealSpot,
-            DGodotSpot
-        )
+        try_light64(case, Accuracy::Precise, None).map(drop)
     }
 }
 
