@@ -23,6 +23,9 @@
 //! the compat types) with `intensity` at unit distance, where the inverse
 //! square is 1, at points at exact angles in the xz plane.
 
+#[macro_use]
+#[path = "../tests/common/compat_types.rs"]
+mod compat_types;
 #[path = "common/output.rs"]
 mod output;
 
@@ -31,10 +34,7 @@ use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use spotlight::compat::{
-    DBevySpot, DCyclesSpot, DFilamentSpot, DGltfSpot, DGodotSpot, DLuxCoreSpot, DMitsubaSpot,
-    DPbrt3Spot, DPbrtSpot, DThreeSpot, DUnrealSpot,
-};
+use spotlight::compat::*;
 use spotlight::glam::DVec3;
 use spotlight::{Attenuation, DSpotLight};
 
@@ -72,9 +72,10 @@ struct Profile {
     max_error: Option<f64>,
 }
 
-/// Each listed type's `from_pov(pov)`, as [`Profile`]s.
+/// Each listed `f64` type's `from_pov(pov)`, as [`Profile`]s named by
+/// their renderers (`compat_types!`'s list).
 macro_rules! fitted {
-    ($pov:expr; $($Spot:ident => $name:literal),* $(,)?) => {
+    ($pov:expr; $(($Spot32:ident, $Spot:ident, $name:literal)),*) => {
         vec![$({
             let fit = $Spot::from_pov($pov);
             Profile { name: $name, light: Box::new(fit.light), max_error: Some(fit.max_error) }
@@ -89,19 +90,7 @@ fn profiles(pov: &DSpotLight) -> Vec<Profile> {
         light: Box::new(*pov),
         max_error: None,
     }];
-    profiles.extend(fitted!(pov;
-        DMitsubaSpot => "Mitsuba",
-        DCyclesSpot => "Cycles",
-        DLuxCoreSpot => "LuxCore",
-        DPbrtSpot => "pbrt-v4",
-        DPbrt3Spot => "pbrt-v3",
-        DGltfSpot => "glTF",
-        DThreeSpot => "three.js",
-        DFilamentSpot => "Filament",
-        DBevySpot => "Bevy",
-        DUnrealSpot => "Unreal",
-        DGodotSpot => "Godot",
-    ));
+    profiles.extend(compat_types!(fitted!(pov;)));
     profiles
 }
 

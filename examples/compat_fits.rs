@@ -5,16 +5,18 @@
 //! ```text
 //! cargo run --release --example compat_fits
 //! ```
-use spotlight::compat::{
-    BevySpot, CyclesSpot, FilamentSpot, GltfSpot, GodotSpot, LuxCoreSpot, MitsubaSpot, Pbrt3Spot,
-    PbrtSpot, ThreeSpot, UnrealSpot,
-};
+#[macro_use]
+#[path = "../tests/common/compat_types.rs"]
+mod compat_types;
+
+use spotlight::compat::*;
 use spotlight::{glam::Vec3, SpotLight};
 use std::time::Instant;
 
-/// One row: a POV-Ray light fitted into each renderer.
+/// One row: a POV-Ray light fitted into each renderer (the `f32` types of
+/// `compat_types!`).
 macro_rules! row {
-    ($pov:expr, $($Spot:ident),*) => {{
+    ($pov:expr, $(($Spot:ident, $DSpot:ident, $renderer:literal)),*) => {{
         let mut cells = Vec::new();
         $(
             let fit = $Spot::from_pov($pov);
@@ -42,20 +44,7 @@ fn main() -> Result<(), spotlight::Error> {
             tightness,
         )?;
         let start = Instant::now();
-        let cells = row!(
-            &pov,
-            MitsubaSpot,
-            CyclesSpot,
-            LuxCoreSpot,
-            PbrtSpot,
-            Pbrt3Spot,
-            GltfSpot,
-            ThreeSpot,
-            FilamentSpot,
-            BevySpot,
-            UnrealSpot,
-            GodotSpot
-        );
+        let cells = compat_types!(row!(&pov,));
         println!("{name} ({:.1} s)", start.elapsed().as_secs_f64());
         for (spot, max, rms, back) in cells {
             println!("  {spot:<13} max {max:.4}  rms {rms:.5}  back to POV-Ray: max {back:.4}");

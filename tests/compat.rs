@@ -22,6 +22,9 @@
 //! error/tolerance per profile, type and tier (and per fixture case).
 
 mod common;
+#[macro_use]
+#[path = "common/compat_types.rs"]
+mod compat_types;
 #[path = "common/compat.rs"]
 mod reference;
 
@@ -142,7 +145,7 @@ trait Configure: Sized {
 }
 
 macro_rules! configure {
-    ($($T:ident),*) => {$(
+    (@one $T:ident) => {
         impl Configure for $T {
             fn configure(self, accuracy: Accuracy, kernel: Option<Kernel>) -> Self {
                 let light = self.with_accuracy(accuracy);
@@ -157,33 +160,14 @@ macro_rules! configure {
                 }
             }
         }
+    };
+    ($(($T:ident, $D:ident, $_renderer:literal)),*) => {$(
+        configure!(@one $T);
+        configure!(@one $D);
     )*};
 }
 
-configure!(
-    MitsubaSpot,
-    CyclesSpot,
-    LuxCoreSpot,
-    PbrtSpot,
-    Pbrt3Spot,
-    GltfSpot,
-    ThreeSpot,
-    FilamentSpot,
-    BevySpot,
-    UnrealSpot,
-    GodotSpot,
-    DMitsubaSpot,
-    DCyclesSpot,
-    DLuxCoreSpot,
-    DPbrtSpot,
-    DPbrt3Spot,
-    DGltfSpot,
-    DThreeSpot,
-    DFilamentSpot,
-    DBevySpot,
-    DUnrealSpot,
-    DGodotSpot
-);
+compat_types!(configure!());
 
 type Light<F, P> = Box<dyn Attenuation<Real = F, Point = P>>;
 
@@ -341,42 +325,17 @@ macro_rules! light_builder {
     };
 }
 
-light_builder!(
-    light32,
-    try_light32,
-    f32,
-    Vec3,
-    vec3,
-    MitsubaSpot,
-    CyclesSpot,
-    LuxCoreSpot,
-    PbrtSpot,
-    Pbrt3Spot,
-    GltfSpot,
-    ThreeSpot,
-    FilamentSpot,
-    BevySpot,
-    UnrealSpot,
-    GodotSpot
-);
-light_builder!(
-    light64,
-    try_light64,
-    f64,
-    DVec3,
-    dvec3,
-    DMitsubaSpot,
-    DCyclesSpot,
-    DLuxCoreSpot,
-    DPbrtSpot,
-    DPbrt3Spot,
-    DGltfSpot,
-    DThreeSpot,
-    DFilamentSpot,
-    DBevySpot,
-    DUnrealSpot,
-    DGodotSpot
-);
+/// `light32`/`try_light32` over the `f32` types, `light64`/`try_light64`
+/// over the `f64` ones (`light_builder!` takes them in `compat_types!`'s
+/// order).
+macro_rules! light_builders {
+    ($(($T:ident, $D:ident, $_renderer:literal)),*) => {
+        light_builder!(light32, try_light32, f32, Vec3, vec3, $($T),*);
+        light_builder!(light64, try_light64, f64, DVec3, dvec3, $($D),*);
+    };
+}
+
+compat_types!(light_builders!());
 
 // ---------------------------------------------------------------------------
 // Random lights and points.
