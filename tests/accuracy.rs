@@ -27,7 +27,7 @@ mod sweep;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{tier32, tier64, tier_name, RefSpot, Tier, F32_PRECISE, F64_PRECISE, TIERS};
 use spotlight::glam::Vec3;
 use spotlight::{Accuracy, Attenuation, Kernel, Real};
 use sweep::{
@@ -35,9 +35,6 @@ use sweep::{
     sweep_cases, to_f32_exact, vec3, Rng, Spec, CLOSEST_F32, CLOSEST_F64, F32_SWEEP_SEED,
     F64_SWEEP_SEED, MAX_POINTS_PER_LIGHT, MIN_POINTS_PER_LIGHT, SWEEP_LIGHTS,
 };
-
-/// The f64 light's Fast tier is held to the f32 Precise bound.
-const F64_FAST: Tier = F32_PRECISE;
 
 /// Issue 3: "the scalar and batch paths of the precise tier agree within
 /// 2^-20".
@@ -150,29 +147,6 @@ impl Report {
             self.failure_count,
             self.failures.join("\n")
         );
-    }
-}
-
-fn tier_name(accuracy: Accuracy) -> &'static str {
-    match accuracy {
-        Accuracy::Precise => "Precise",
-        Accuracy::Fast => "Fast",
-    }
-}
-
-const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
-
-fn tier32(accuracy: Accuracy) -> Tier {
-    match accuracy {
-        Accuracy::Precise => F32_PRECISE,
-        Accuracy::Fast => F32_FAST,
-    }
-}
-
-fn tier64(accuracy: Accuracy) -> Tier {
-    match accuracy {
-        Accuracy::Precise => F64_PRECISE,
-        Accuracy::Fast => F64_FAST,
     }
 }
 

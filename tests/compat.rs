@@ -31,7 +31,7 @@ mod reference;
 use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use common::{Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{tier32, tier64, tier_name, Tier, F32_PRECISE, TIERS};
 use reference::{
     dot, norm, normalized, offset_at, perpendicular, sub, versine, Dir, Exact, Params, RefLight,
     Rng,
@@ -40,34 +40,8 @@ use spotlight::compat::*;
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{Accuracy, Attenuation, Error, Kernel, Real};
 
-/// The f64 lights' Fast tier is held to the f32 Precise bound.
-const F64_FAST: Tier = F32_PRECISE;
-
 /// How many failing samples a report lists.
 const MAX_REPORTED_FAILURES: usize = 12;
-
-const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
-
-fn tier_name(accuracy: Accuracy) -> &'static str {
-    match accuracy {
-        Accuracy::Precise => "Precise",
-        Accuracy::Fast => "Fast",
-    }
-}
-
-fn tier32(accuracy: Accuracy) -> Tier {
-    match accuracy {
-        Accuracy::Precise => F32_PRECISE,
-        Accuracy::Fast => F32_FAST,
-    }
-}
-
-fn tier64(accuracy: Accuracy) -> Tier {
-    match accuracy {
-        Accuracy::Precise => F64_PRECISE,
-        Accuracy::Fast => F64_FAST,
-    }
-}
 
 fn vec3(v: [f64; 3]) -> Vec3 {
     Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)

@@ -25,7 +25,7 @@ mod fade;
 #[path = "common/sweep.rs"]
 mod sweep;
 
-use common::{Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{Tier, F32_FAST, F32_PRECISE, F64_FAST, F64_PRECISE};
 use fade::{
     perpendicular, scaled_scene_cases, sub, sweep_cases, unit, Axis, Light32, Shape, Spec,
     F32_FAST_SEED, F32_PRECISE_SEED, INVERSE_POWER_CAP, SCALED_F32_EXPONENTS, SCALED_F64_EXPONENTS,
@@ -36,9 +36,6 @@ use spotlight::{
     Accuracy, CylinderLight, DCylinderLight, DPointLight, DSpotLight, Error, FadeRule, Kernel,
     PointLight, SpotLight,
 };
-
-/// The `f64` fast tier's bound is the `f32` precise one.
-const F64_FAST: Tier = F32_PRECISE;
 
 // The references (`RefCylinder`, `RefFadedSpot`, `RefPoint`, their
 // tolerances), the light descriptions (`Spec`) and the seeded sweep's

@@ -24,7 +24,7 @@ use std::fmt::Write as _;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_FAST, F64_PRECISE};
 use proptest::prelude::*;
 use reference::{
     add, angle_between, angle_versine, azimuth, cross, dot, frame, norm, normalized, pearson,
@@ -35,9 +35,6 @@ use spotlight::{
     Accuracy, CylinderLight, DCylinderLight, DEmission, DPointLight, DSpotLight, Emission, Error,
     PointLight, SpotLight,
 };
-
-/// The f64 lights' Fast tier is held to the f32 Precise bound.
-const F64_FAST: Tier = F32_PRECISE;
 
 /// How many failures a test lists before it stops listing.
 const MAX_LISTED: usize = 12;

@@ -23,7 +23,7 @@ mod sweep;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt::Write as _;
 
-use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_FAST, F64_PRECISE, TIERS};
 use proptest::prelude::*;
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{smoothstep, Accuracy, DSpotLight, Error, Kernel, SpotLight};
@@ -32,11 +32,6 @@ use sweep::{
     near_90_cases, points_at_angles, setups, Exact, Known, Params, Width, CONE_LADDER,
     LADDER_TIGHTNESS, WIDTHS,
 };
-
-/// The f64 fast tier promises the f32 precise bound (issue 3).
-const F64_FAST: Tier = F32_PRECISE;
-
-const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
 
 // ---------------------------------------------------------------------------
 // The two light types behind one interface, with every input given in f64

@@ -3,6 +3,8 @@
 //! and the tolerance definition of the accuracy tiers.
 #![allow(dead_code)]
 
+use spotlight::Accuracy;
+
 /// A spotlight's exact attenuation as a function of the angle θ (radians)
 /// from its axis.
 #[derive(Clone, Copy, Debug)]
@@ -134,6 +136,36 @@ pub const F64_PRECISE: Tier = Tier {
     angle_rel: 5.684341886080802e-14,
     angle_abs: 1.4210854715202004e-14,
 };
+
+/// The `f64` lights' Fast tier is held to the `f32` Precise bound (issue 3).
+pub const F64_FAST: Tier = F32_PRECISE;
+
+/// Both tiers, Precise first.
+pub const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
+
+/// The tier's name, as the SUMMARY lines print it.
+pub fn tier_name(accuracy: Accuracy) -> &'static str {
+    match accuracy {
+        Accuracy::Precise => "Precise",
+        Accuracy::Fast => "Fast",
+    }
+}
+
+/// The bound an `f32` light at `accuracy` is held to.
+pub fn tier32(accuracy: Accuracy) -> Tier {
+    match accuracy {
+        Accuracy::Precise => F32_PRECISE,
+        Accuracy::Fast => F32_FAST,
+    }
+}
+
+/// The bound an `f64` light at `accuracy` is held to.
+pub fn tier64(accuracy: Accuracy) -> Tier {
+    match accuracy {
+        Accuracy::Precise => F64_PRECISE,
+        Accuracy::Fast => F64_FAST,
+    }
+}
 
 impl Tier {
     pub fn tolerance(&self, spot: &RefSpot, theta: f64) -> f64 {
