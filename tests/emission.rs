@@ -27,8 +27,8 @@ use std::sync::Mutex;
 use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_FAST, F64_PRECISE};
 use proptest::prelude::*;
 use reference::{
-    add, angle_between, angle_versine, azimuth, cross, dot, frame, norm, normalized, pearson,
-    scale, sub, versine_between, CylProfile, Rng, SpotProfile,
+    add, angle_between, angle_versine, azimuth, cross, dot, frame, norm, normalized_by_inverse,
+    pearson, scale, sub, versine_between, CylProfile, Rng, SpotProfile,
 };
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{
@@ -1398,8 +1398,11 @@ impl EngineCheck<'_> {
             let theta = reference.angle(p);
             // The direction's own rounding (at most a unit roundoff of
             // its length) and the angle between it and the point's.
-            let moved =
-                L::UNIT * 1.01 + angle_between(normalized(sub(p, l)), normalized(ray.direction));
+            let moved = L::UNIT * 1.01
+                + angle_between(
+                    normalized_by_inverse(sub(p, l)),
+                    normalized_by_inverse(ray.direction),
+                );
             let slack = angle_tolerance(&self.tier, theta);
             let tol = self.tier.tolerance(reference, theta)
                 + reference.spread(theta, moved)
@@ -1436,7 +1439,7 @@ impl EngineCheck<'_> {
         self.weight(light, u, &ray);
         let prof = c.profile();
         let l = light.location64();
-        let a = normalized(sub(placement.1, placement.0));
+        let a = normalized_by_inverse(sub(placement.1, placement.0));
         let target = ray.pdf * light.power64();
         for k in [1.0, 10.0] {
             let p = light.round(add(ray.origin, scale(ray.direction, k)));

@@ -13,6 +13,8 @@
 // SplitMix64, the tests' seeded generator.
 #[path = "common/rng.rs"]
 mod rng;
+#[path = "common/vector.rs"]
+mod vector;
 
 use core::f64::consts::{PI, TAU};
 use core::ops::RangeInclusive;
@@ -24,6 +26,7 @@ use spotlight::glam::Vec3;
 use spotlight::{Accuracy, Attenuation, DLightSet, Light, LightId, LightSet, Real};
 
 use rng::Rng;
+use vector::{add, cross, dot, norm, normalized_by_inverse, scale, sub};
 
 /// A proptest configuration with `cases` cases and no regression files
 /// (this file must not leave any behind).
@@ -47,40 +50,9 @@ const _: () = {
 };
 
 // ---------------------------------------------------------------------------
-// Vectors in f64, and a small deterministic generator for the bulk of the
+// Vectors in f64 (the plain helpers are tests/common/vector.rs's), and the
+// tests' deterministic generator (tests/common/rng.rs) for the bulk of the
 // sampling (proptest draws the lights, the boxes' kinds and the seeds).
-
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
-    a.map(|c| c * s)
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-fn normalize(a: [f64; 3]) -> [f64; 3] {
-    scale(a, 1.0 / norm(a))
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
 
 /// Two unit vectors perpendicular to the unit `axis` and to each other.
 fn perpendiculars(axis: [f64; 3]) -> ([f64; 3], [f64; 3]) {
@@ -89,7 +61,7 @@ fn perpendiculars(axis: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     } else {
         [0.0, 1.0, 0.0]
     };
-    let e1 = normalize(cross(axis, helper));
+    let e1 = normalized_by_inverse(cross(axis, helper));
     (e1, cross(axis, e1))
 }
 
@@ -158,7 +130,7 @@ struct Spec {
 
 impl Spec {
     fn axis(&self) -> [f64; 3] {
-        normalize(sub(self.target, self.location))
+        normalized_by_inverse(sub(self.target, self.location))
     }
 
     /// The widest angle a spotlight can light (radians): its hard edge, its
@@ -251,7 +223,7 @@ enum Placement {
 fn spec(placement: Placement) -> impl Strategy<Value = Spec> {
     let any_dir = [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
         .prop_filter("not too short", |d| norm(*d) > 0.1)
-        .prop_map(normalize);
+        .prop_map(normalized_by_inverse);
     let (location, dir) = match placement {
         Placement::Anywhere => (
             [-50.0f64..50.0, -50.0f64..50.0, -50.0f64..50.0].boxed(),
@@ -260,7 +232,7 @@ fn spec(placement: Placement) -> impl Strategy<Value = Spec> {
         Placement::Scene => (
             [-72.0f64..72.0, -72.0f64..72.0, 0.5f64..20.0].boxed(),
             prop_oneof![
-                4 => [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..-0.1].prop_map(normalize),
+                4 => [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..-0.1].prop_map(normalized_by_inverse),
                 1 => any_dir,
             ]
             .boxed(),

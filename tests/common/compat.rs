@@ -19,6 +19,10 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use crate::common::Tier;
 
+#[path = "vector.rs"]
+mod vector;
+pub use vector::{cross, dot, norm, normalized, sub};
+
 /// Every inverse distance factor is capped here next to the light.
 pub const INVERSE_CAP: f64 = 18_446_744_073_709_551_616.0; // 2^64
 
@@ -44,31 +48,6 @@ pub fn sat(x: f64) -> f64 {
 /// The smoothstep cubic `t²(3 − 2t)` of `t` already in `[0, 1]`.
 pub fn cubic(t: f64) -> f64 {
     t * t * (3.0 - 2.0 * t)
-}
-
-pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-pub fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-pub fn normalized(v: [f64; 3]) -> [f64; 3] {
-    let n = norm(v);
-    v.map(|c| c / n)
 }
 
 /// A unit vector perpendicular to the unit vector `a`.

@@ -19,40 +19,12 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 mod rng;
 pub use rng::Rng;
 
+#[path = "vector.rs"]
+mod vector;
+pub use vector::{add, cross, dot, norm, normalized_by_inverse, scale, sub};
+
 // ---------------------------------------------------------------------------
-// Small vector helpers.
-
-pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-pub fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-pub fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
-    a.map(|c| c * s)
-}
-
-pub fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-pub fn normalized(a: [f64; 3]) -> [f64; 3] {
-    scale(a, 1.0 / norm(a))
-}
+// Small vector helpers (the plain ones are `vector.rs`'s, above).
 
 /// The angle between two unit vectors, accurate at every angle:
 /// `2·atan2(|d − a|, |d + a|)`.
@@ -80,7 +52,7 @@ pub fn frame(a: [f64; 3]) -> ([f64; 3], [f64; 3]) {
     } else {
         [0.0, 0.0, 1.0]
     };
-    let e1 = normalized(cross(a, helper));
+    let e1 = normalized_by_inverse(cross(a, helper));
     let e2 = cross(a, e1);
     (e1, e2)
 }

@@ -21,6 +21,7 @@
 use std::f64::consts::PI;
 
 use crate::common::{RefSpot, Tier};
+pub use crate::sweep::vector::sub;
 pub use crate::sweep::{cross, dot, norm, Rng};
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{
@@ -81,10 +82,6 @@ impl RefFade {
             RefFade::Inverse { .. } => INVERSE_POWER_CAP,
         }
     }
-}
-
-pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 pub fn unit(v: [f64; 3]) -> [f64; 3] {

@@ -39,25 +39,12 @@ pub const MAX_POINTS_PER_LIGHT: usize = 220;
 mod rng;
 pub use rng::Rng;
 
+#[path = "vector.rs"]
+pub mod vector;
+pub use vector::{cross, dot, normalized};
+
 // ---------------------------------------------------------------------------
 // Small f64 vector helpers.
-
-pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-pub fn normalized(v: [f64; 3]) -> [f64; 3] {
-    let n = dot(v, v).sqrt();
-    v.map(|c| c / n)
-}
 
 /// |v|, without overflow or underflow for any finite v.
 pub fn norm(v: [f64; 3]) -> f64 {
