@@ -46,6 +46,35 @@ fn pow2(e: i32) -> f64 {
 // ---------------------------------------------------------------------------
 // The cases of the issue.
 
+/// `light64`/`light32` on a case type: its light of either width, built
+/// from the case's radius, falloff and tightness at `accuracy` (the `f32`
+/// light takes them `as f32`).
+macro_rules! case_lights {
+    ($Case:ident, $D:ident, $L:ident) => {
+        impl $Case {
+            fn light64(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> $D {
+                $D::builder(DVec3::from_array(location), DVec3::from_array(point_at))
+                    .radius(self.radius)
+                    .falloff(self.falloff)
+                    .tightness(self.tightness)
+                    .accuracy(accuracy)
+                    .build()
+                    .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
+            }
+
+            fn light32(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> $L {
+                $L::builder(vec3(location), vec3(point_at))
+                    .radius(self.radius as f32)
+                    .falloff(self.falloff as f32)
+                    .tightness(self.tightness as f32)
+                    .accuracy(accuracy)
+                    .build()
+                    .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
+            }
+        }
+    };
+}
+
 #[derive(Clone, Copy, Debug)]
 struct SpotCase {
     radius: f64,
@@ -109,27 +138,9 @@ impl SpotCase {
             self.radius, self.falloff, self.tightness
         )
     }
-
-    fn light64(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> DSpotLight {
-        DSpotLight::builder(DVec3::from_array(location), DVec3::from_array(point_at))
-            .radius(self.radius)
-            .falloff(self.falloff)
-            .tightness(self.tightness)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
-
-    fn light32(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> SpotLight {
-        SpotLight::builder(vec3(location), vec3(point_at))
-            .radius(self.radius as f32)
-            .falloff(self.falloff as f32)
-            .tightness(self.tightness as f32)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
 }
+
+case_lights!(SpotCase, DSpotLight, SpotLight);
 
 #[derive(Clone, Copy, Debug)]
 struct CylCase {
@@ -175,27 +186,9 @@ impl CylCase {
             self.radius, self.falloff, self.tightness
         )
     }
-
-    fn light64(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> DCylinderLight {
-        DCylinderLight::builder(DVec3::from_array(location), DVec3::from_array(point_at))
-            .radius(self.radius)
-            .falloff(self.falloff)
-            .tightness(self.tightness)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
-
-    fn light32(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> CylinderLight {
-        CylinderLight::builder(vec3(location), vec3(point_at))
-            .radius(self.radius as f32)
-            .falloff(self.falloff as f32)
-            .tightness(self.tightness as f32)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
 }
+
+case_lights!(CylCase, DCylinderLight, CylinderLight);
 
 /// Placements: `(location, point_at)`. Every coordinate is exact in `f32`.
 /// The first has the axis +z from the origin; the second a tilted axis
