@@ -22,13 +22,16 @@
 //! error/tolerance per profile, type and tier (and per fixture case).
 
 mod common;
+#[macro_use]
+#[path = "common/compat_types.rs"]
+mod compat_types;
 #[path = "common/compat.rs"]
 mod reference;
 
 use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use common::{Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{tier32, tier64, tier_name, Tier, F32_PRECISE, TIERS};
 use reference::{
     dot, norm, normalized, offset_at, perpendicular, sub, versine, Dir, Exact, Params, RefLight,
     Rng,
@@ -37,34 +40,8 @@ use spotlight::compat::*;
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{Accuracy, Attenuation, Error, Kernel, Real};
 
-/// The f64 lights' Fast tier is held to the f32 Precise bound.
-const F64_FAST: Tier = F32_PRECISE;
-
 /// How many failing samples a report lists.
 const MAX_REPORTED_FAILURES: usize = 12;
-
-const TIERS: [Accuracy; 2] = [Accuracy::Precise, Accuracy::Fast];
-
-fn tier_name(accuracy: Accuracy) -> &'static str {
-    match accuracy {
-        Accuracy::Precise => "Precise",
-        Accuracy::Fast => "Fast",
-    }
-}
-
-fn tier32(accuracy: Accuracy) -> Tier {
-    match accuracy {
-        Accuracy::Precise => F32_PRECISE,
-        Accuracy::Fast => F32_FAST,
-    }
-}
-
-fn tier64(accuracy: Accuracy) -> Tier {
-    match accuracy {
-        Accuracy::Precise => F64_PRECISE,
-        Accuracy::Fast => F64_FAST,
-    }
-}
 
 fn vec3(v: [f64; 3]) -> Vec3 {
     Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
@@ -142,7 +119,7 @@ trait Configure: Sized {
 }
 
 macro_rules! configure {
-    ($($T:ident),*) => {$(
+    (@one $T:ident) => {
         impl Configure for $T {
             fn configure(self, accuracy: Accuracy, kernel: Option<Kernel>) -> Self {
                 let light = self.with_accuracy(accuracy);
@@ -157,54 +134,45 @@ macro_rules! configure {
                 }
             }
         }
+    };
+    ($(($T:ident, $D:ident, $_renderer:literal)),*) => {$(
+        configure!(@one $T);
+        configure!(@one $D);
     )*};
 }
 
-configure!(
-    MitsubaSpot,
-    CyclesSpot,
-    LuxCoreSpot,
-    PbrtSpot,
-    Pbrt3Spot,
-    GltfSpot,
-    ThreeSpot,
-    FilamentSpot,
-    BevySpot,
-    UnrealSpot,
-    GodotSpot,
-    DMitsubaSpot,
-    DCyclesSpot,
-    DLuxCoreSpot,
-    DPbrtSpot,
-    DPbrt3Spot,
-    DGltfSpot,
-    DThreeSpot,
-    DFilamentSpot,
-    DBevySpot,
-    DUnrealSpot,
-    DGodotSpot
-);
+compat_types!(configure!());
 
 type Light<F, P> = Box<dyn Attenuation<Real = F, Point = P>>;
 
+/// The constructor's light at the tier and kernel, boxed; or its error.
 fn boxed<L>(
     light: Result<L, Error>,
     accuracy: Accuracy,
     kernel: Option<Kernel>,
-) -> Light<L::Real, L::Point>
+) -> Result<Light<L::Real, L::Point>, Error>
 where
     L: Configure + Attenuation + 'static,
 {
-    Box::new(light.expect("valid parameters").configure(accuracy, kernel))
+    Ok(Box::new(light?.configure(accuracy, kernel)))
 }
 
-/// `$name(case, accuracy, kernel)`: the case's light as the crate's
-/// `$F` type, the parameters converted with `as $F`.
+/// `$try_name(case, accuracy, kernel)`: the case's light as the crate's
+/// `$F` type (the parameters converted with `as $F`), or the constructor's
+/// error; `$name(case, accuracy, kernel)`: the light of valid parameters.
 macro_rules! light_builder {
-    ($name:ident, $F:ty, $V:ident, $conv:ident,
+    ($name:ident, $try_name:ident, $F:ty, $V:ident, $conv:ident,
      $Mitsuba:ident, $Cycles:ident, $LuxCore:ident, $Pbrt:ident, $Pbrt3:ident, $Gltf:ident,
      $Three:ident, $Filament:ident, $Bevy:ident, $Unreal:ident, $Godot:ident) => {
         fn $name(case: &Case, accuracy: Accuracy, kernel: Option<Kernel>) -> Light<$F, $V> {
+            $try_name(case, accuracy, kernel).expect("valid parameters")
+        }
+
+        fn $try_name(
+            case: &Case,
+            accuracy: Accuracy,
+            kernel: Option<Kernel>,
+        ) -> Result<Light<$F, $V>, Error> {
             let (l, p) = ($conv(case.location), $conv(case.point_at));
             let (a, k) = (accuracy, kernel);
             match case.params {
@@ -331,40 +299,17 @@ macro_rules! light_builder {
     };
 }
 
-light_builder!(
-    light32,
-    f32,
-    Vec3,
-    vec3,
-    MitsubaSpot,
-    CyclesSpot,
-    LuxCoreSpot,
-    PbrtSpot,
-    Pbrt3Spot,
-    GltfSpot,
-    ThreeSpot,
-    FilamentSpot,
-    BevySpot,
-    UnrealSpot,
-    GodotSpot
-);
-light_builder!(
-    light64,
-    f64,
-    DVec3,
-    dvec3,
-    DMitsubaSpot,
-    DCyclesSpot,
-    DLuxCoreSpot,
-    DPbrtSpot,
-    DPbrt3Spot,
-    DGltfSpot,
-    DThreeSpot,
-    DFilamentSpot,
-    DBevySpot,
-    DUnrealSpot,
-    DGodotSpot
-);
+/// `light32`/`try_light32` over the `f32` types, `light64`/`try_light64`
+/// over the `f64` ones (`light_builder!` takes them in `compat_types!`'s
+/// order).
+macro_rules! light_builders {
+    ($(($T:ident, $D:ident, $_renderer:literal)),*) => {
+        light_builder!(light32, try_light32, f32, Vec3, vec3, $($T),*);
+        light_builder!(light64, try_light64, f64, DVec3, dvec3, $($D),*);
+    };
+}
+
+compat_types!(light_builders!());
 
 // ---------------------------------------------------------------------------
 // Random lights and points.
@@ -1589,6 +1534,14 @@ fn assert_err<T: std::fmt::Debug>(
     );
 }
 
+/// `call => Kind(parameter, value);` rows: each constructor call must be
+/// the error `Kind` naming `parameter` with `value` (see [`assert_err`]).
+macro_rules! assert_errors {
+    ($($call:expr => $kind:ident($parameter:literal, $value:expr);)*) => {
+        $(assert_err($call, Kind::$kind, $parameter, $value);)*
+    };
+}
+
 const L: Vec3 = Vec3::new(1.0, 2.0, 3.0);
 const P: Vec3 = Vec3::new(1.0, 2.0, 0.0);
 const DL: DVec3 = DVec3::new(1.0, 2.0, 3.0);
@@ -1598,61 +1551,17 @@ const INF: f32 = f32::INFINITY;
 
 #[test]
 fn mitsuba_errors() {
-    use Kind::*;
-    assert_err(
-        MitsubaSpot::new(L, P, 0.0, 0.0),
-        NotPositive,
-        "cutoff_angle",
-        0.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, -10.0, 0.0),
-        NotPositive,
-        "cutoff_angle",
-        -10.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 90.5, 10.0),
-        OutOfRange,
-        "cutoff_angle",
-        90.5,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 20.0, 21.0),
-        OutOfRange,
-        "beam_width",
-        21.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 20.0, -1.0),
-        OutOfRange,
-        "beam_width",
-        -1.0,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, NAN, 1.0),
-        NonFinite,
-        "cutoff_angle",
-        f64::NAN,
-    );
-    assert_err(
-        MitsubaSpot::new(L, P, 20.0, INF),
-        NonFinite,
-        "beam_width",
-        f64::INFINITY,
-    );
-    assert_err(
-        DMitsubaSpot::new(DL, DP, 20.0, f64::NAN),
-        NonFinite,
-        "beam_width",
-        f64::NAN,
-    );
-    assert_err(
-        DMitsubaSpot::new(DL, DP, 90.0 + 1e-12, 1.0),
-        OutOfRange,
-        "cutoff_angle",
-        90.0 + 1e-12,
-    );
+    assert_errors! {
+        MitsubaSpot::new(L, P, 0.0, 0.0) => NotPositive("cutoff_angle", 0.0);
+        MitsubaSpot::new(L, P, -10.0, 0.0) => NotPositive("cutoff_angle", -10.0);
+        MitsubaSpot::new(L, P, 90.5, 10.0) => OutOfRange("cutoff_angle", 90.5);
+        MitsubaSpot::new(L, P, 20.0, 21.0) => OutOfRange("beam_width", 21.0);
+        MitsubaSpot::new(L, P, 20.0, -1.0) => OutOfRange("beam_width", -1.0);
+        MitsubaSpot::new(L, P, NAN, 1.0) => NonFinite("cutoff_angle", f64::NAN);
+        MitsubaSpot::new(L, P, 20.0, INF) => NonFinite("beam_width", f64::INFINITY);
+        DMitsubaSpot::new(DL, DP, 20.0, f64::NAN) => NonFinite("beam_width", f64::NAN);
+        DMitsubaSpot::new(DL, DP, 90.0 + 1e-12, 1.0) => OutOfRange("cutoff_angle", 90.0 + 1e-12);
+    }
     // The edges of the valid ranges are valid.
     assert!(MitsubaSpot::new(L, P, 90.0, 90.0).is_ok());
     assert!(MitsubaSpot::new(L, P, 1e-30, 0.0).is_ok());
@@ -1660,334 +1569,95 @@ fn mitsuba_errors() {
 
 #[test]
 fn cycles_errors() {
-    use Kind::*;
-    assert_err(
-        CyclesSpot::new(L, P, 0.0, 0.5),
-        NotPositive,
-        "spot_size",
-        0.0,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, -1.0, 0.5),
-        NotPositive,
-        "spot_size",
-        -1.0,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 3.2, 0.5),
-        OutOfRange,
-        "spot_size",
-        f64::from(3.2f32),
-    );
-    assert_err(
-        DCyclesSpot::new(DL, DP, 3.2, 0.5),
-        OutOfRange,
-        "spot_size",
-        3.2,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 1.0, 1.5),
-        OutOfRange,
-        "spot_blend",
-        1.5,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 1.0, -0.25),
-        OutOfRange,
-        "spot_blend",
-        -0.25,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, NAN, 0.5),
-        NonFinite,
-        "spot_size",
-        f64::NAN,
-    );
-    assert_err(
-        CyclesSpot::new(L, P, 1.0, -INF),
-        NonFinite,
-        "spot_blend",
-        f64::NEG_INFINITY,
-    );
+    assert_errors! {
+        CyclesSpot::new(L, P, 0.0, 0.5) => NotPositive("spot_size", 0.0);
+        CyclesSpot::new(L, P, -1.0, 0.5) => NotPositive("spot_size", -1.0);
+        CyclesSpot::new(L, P, 3.2, 0.5) => OutOfRange("spot_size", f64::from(3.2f32));
+        DCyclesSpot::new(DL, DP, 3.2, 0.5) => OutOfRange("spot_size", 3.2);
+        CyclesSpot::new(L, P, 1.0, 1.5) => OutOfRange("spot_blend", 1.5);
+        CyclesSpot::new(L, P, 1.0, -0.25) => OutOfRange("spot_blend", -0.25);
+        CyclesSpot::new(L, P, NAN, 0.5) => NonFinite("spot_size", f64::NAN);
+        CyclesSpot::new(L, P, 1.0, -INF) => NonFinite("spot_blend", f64::NEG_INFINITY);
+    }
     assert!(DCyclesSpot::new(DL, DP, PI, 1.0).is_ok());
     assert!(DCyclesSpot::new(DL, DP, 1.0, 0.0).is_ok());
 }
 
 #[test]
 fn luxcore_errors() {
-    use Kind::*;
-    assert_err(
-        LuxCoreSpot::new(L, P, 0.0, 5.0),
-        NotPositive,
-        "cone_angle",
-        0.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, -30.0, 5.0),
-        NotPositive,
-        "cone_angle",
-        -30.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, 91.0, 5.0),
-        OutOfRange,
-        "cone_angle",
-        91.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, 30.0, -5.0),
-        Negative,
-        "cone_delta_angle",
-        -5.0,
-    );
-    assert_err(
-        LuxCoreSpot::new(L, P, NAN, 5.0),
-        NonFinite,
-        "cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DLuxCoreSpot::new(DL, DP, 30.0, f64::INFINITY),
-        NonFinite,
-        "cone_delta_angle",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        LuxCoreSpot::new(L, P, 0.0, 5.0) => NotPositive("cone_angle", 0.0);
+        LuxCoreSpot::new(L, P, -30.0, 5.0) => NotPositive("cone_angle", -30.0);
+        LuxCoreSpot::new(L, P, 91.0, 5.0) => OutOfRange("cone_angle", 91.0);
+        LuxCoreSpot::new(L, P, 30.0, -5.0) => Negative("cone_delta_angle", -5.0);
+        LuxCoreSpot::new(L, P, NAN, 5.0) => NonFinite("cone_angle", f64::NAN);
+        DLuxCoreSpot::new(DL, DP, 30.0, f64::INFINITY) => NonFinite("cone_delta_angle", f64::INFINITY);
+    }
     // A delta above the cone angle is allowed.
     assert!(LuxCoreSpot::new(L, P, 30.0, 100.0).is_ok());
 }
 
 #[test]
 fn pbrt_errors() {
-    use Kind::*;
-    assert_err(
-        PbrtSpot::new(L, P, 0.0, 0.0),
-        NotPositive,
-        "cone_angle",
-        0.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 95.0, 5.0),
-        OutOfRange,
-        "cone_angle",
-        95.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 30.0, 31.0),
-        OutOfRange,
-        "cone_delta_angle",
-        31.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 30.0, -1.0),
-        OutOfRange,
-        "cone_delta_angle",
-        -1.0,
-    );
-    assert_err(
-        PbrtSpot::new(L, P, 30.0, NAN),
-        NonFinite,
-        "cone_delta_angle",
-        f64::NAN,
-    );
-    assert_err(
-        Pbrt3Spot::new(L, P, -1.0, 0.0),
-        NotPositive,
-        "cone_angle",
-        -1.0,
-    );
-    assert_err(
-        Pbrt3Spot::new(L, P, 90.001, 5.0),
-        OutOfRange,
-        "cone_angle",
-        f64::from(90.001f32),
-    );
-    assert_err(
-        Pbrt3Spot::new(L, P, 30.0, 30.5),
-        OutOfRange,
-        "cone_delta_angle",
-        30.5,
-    );
-    assert_err(
-        DPbrt3Spot::new(DL, DP, f64::NAN, 1.0),
-        NonFinite,
-        "cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DPbrtSpot::new(DL, DP, 10.0, -1e-300),
-        OutOfRange,
-        "cone_delta_angle",
-        -1e-300,
-    );
+    assert_errors! {
+        PbrtSpot::new(L, P, 0.0, 0.0) => NotPositive("cone_angle", 0.0);
+        PbrtSpot::new(L, P, 95.0, 5.0) => OutOfRange("cone_angle", 95.0);
+        PbrtSpot::new(L, P, 30.0, 31.0) => OutOfRange("cone_delta_angle", 31.0);
+        PbrtSpot::new(L, P, 30.0, -1.0) => OutOfRange("cone_delta_angle", -1.0);
+        PbrtSpot::new(L, P, 30.0, NAN) => NonFinite("cone_delta_angle", f64::NAN);
+        Pbrt3Spot::new(L, P, -1.0, 0.0) => NotPositive("cone_angle", -1.0);
+        Pbrt3Spot::new(L, P, 90.001, 5.0) => OutOfRange("cone_angle", f64::from(90.001f32));
+        Pbrt3Spot::new(L, P, 30.0, 30.5) => OutOfRange("cone_delta_angle", 30.5);
+        DPbrt3Spot::new(DL, DP, f64::NAN, 1.0) => NonFinite("cone_angle", f64::NAN);
+        DPbrtSpot::new(DL, DP, 10.0, -1e-300) => OutOfRange("cone_delta_angle", -1e-300);
+    }
     assert!(PbrtSpot::new(L, P, 90.0, 90.0).is_ok());
     assert!(Pbrt3Spot::new(L, P, 90.0, 0.0).is_ok());
 }
 
 #[test]
 fn gltf_errors() {
-    use Kind::*;
-    assert_err(
-        GltfSpot::new(L, P, 0.0, 0.0, None),
-        NotPositive,
-        "outer_cone_angle",
-        0.0,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.0, -0.5, None),
-        NotPositive,
-        "outer_cone_angle",
-        -0.5,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.0, 1.6, None),
-        OutOfRange,
-        "outer_cone_angle",
-        f64::from(1.6f32),
-    );
-    assert_err(
-        DGltfSpot::new(DL, DP, 0.0, 1.6, None),
-        OutOfRange,
-        "outer_cone_angle",
-        1.6,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.5, 0.25, None),
-        OutOfRange,
-        "inner_cone_angle",
-        0.5,
-    );
-    assert_err(
-        GltfSpot::new(L, P, -0.1, 0.25, None),
-        OutOfRange,
-        "inner_cone_angle",
-        f64::from(-0.1f32),
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.1, 0.25, Some(0.0)),
-        NotPositive,
-        "range",
-        0.0,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.1, 0.25, Some(-2.0)),
-        NotPositive,
-        "range",
-        -2.0,
-    );
-    assert_err(
-        GltfSpot::new(L, P, 0.1, 0.25, Some(NAN)),
-        NonFinite,
-        "range",
-        f64::NAN,
-    );
-    assert_err(
-        GltfSpot::new(L, P, NAN, 0.25, None),
-        NonFinite,
-        "inner_cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DGltfSpot::new(DL, DP, 0.1, f64::INFINITY, None),
-        NonFinite,
-        "outer_cone_angle",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        GltfSpot::new(L, P, 0.0, 0.0, None) => NotPositive("outer_cone_angle", 0.0);
+        GltfSpot::new(L, P, 0.0, -0.5, None) => NotPositive("outer_cone_angle", -0.5);
+        GltfSpot::new(L, P, 0.0, 1.6, None) => OutOfRange("outer_cone_angle", f64::from(1.6f32));
+        DGltfSpot::new(DL, DP, 0.0, 1.6, None) => OutOfRange("outer_cone_angle", 1.6);
+        GltfSpot::new(L, P, 0.5, 0.25, None) => OutOfRange("inner_cone_angle", 0.5);
+        GltfSpot::new(L, P, -0.1, 0.25, None) => OutOfRange("inner_cone_angle", f64::from(-0.1f32));
+        GltfSpot::new(L, P, 0.1, 0.25, Some(0.0)) => NotPositive("range", 0.0);
+        GltfSpot::new(L, P, 0.1, 0.25, Some(-2.0)) => NotPositive("range", -2.0);
+        GltfSpot::new(L, P, 0.1, 0.25, Some(NAN)) => NonFinite("range", f64::NAN);
+        GltfSpot::new(L, P, NAN, 0.25, None) => NonFinite("inner_cone_angle", f64::NAN);
+        DGltfSpot::new(DL, DP, 0.1, f64::INFINITY, None) => NonFinite("outer_cone_angle", f64::INFINITY);
+    }
     assert!(DGltfSpot::new(DL, DP, FRAC_PI_2, FRAC_PI_2, Some(1.0)).is_ok());
 }
 
 #[test]
 fn three_errors() {
-    use Kind::*;
-    assert_err(
-        ThreeSpot::new(L, P, 0.0, 0.0, 2.0, 0.0),
-        NotPositive,
-        "angle",
-        0.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, -1.0, 0.0, 2.0, 0.0),
-        NotPositive,
-        "angle",
-        -1.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.6, 0.0, 2.0, 0.0),
-        OutOfRange,
-        "angle",
-        f64::from(1.6f32),
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 1.5, 2.0, 0.0),
-        OutOfRange,
-        "penumbra",
-        1.5,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, -0.5, 2.0, 0.0),
-        OutOfRange,
-        "penumbra",
-        -0.5,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 0.5, -2.0, 0.0),
-        Negative,
-        "decay",
-        -2.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 0.5, 2.0, -1.0),
-        Negative,
-        "distance",
-        -1.0,
-    );
-    assert_err(
-        ThreeSpot::new(L, P, 1.0, 0.5, NAN, 0.0),
-        NonFinite,
-        "decay",
-        f64::NAN,
-    );
-    assert_err(
-        DThreeSpot::new(DL, DP, 1.0, 0.5, 2.0, f64::INFINITY),
-        NonFinite,
-        "distance",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        ThreeSpot::new(L, P, 0.0, 0.0, 2.0, 0.0) => NotPositive("angle", 0.0);
+        ThreeSpot::new(L, P, -1.0, 0.0, 2.0, 0.0) => NotPositive("angle", -1.0);
+        ThreeSpot::new(L, P, 1.6, 0.0, 2.0, 0.0) => OutOfRange("angle", f64::from(1.6f32));
+        ThreeSpot::new(L, P, 1.0, 1.5, 2.0, 0.0) => OutOfRange("penumbra", 1.5);
+        ThreeSpot::new(L, P, 1.0, -0.5, 2.0, 0.0) => OutOfRange("penumbra", -0.5);
+        ThreeSpot::new(L, P, 1.0, 0.5, -2.0, 0.0) => Negative("decay", -2.0);
+        ThreeSpot::new(L, P, 1.0, 0.5, 2.0, -1.0) => Negative("distance", -1.0);
+        ThreeSpot::new(L, P, 1.0, 0.5, NAN, 0.0) => NonFinite("decay", f64::NAN);
+        DThreeSpot::new(DL, DP, 1.0, 0.5, 2.0, f64::INFINITY) => NonFinite("distance", f64::INFINITY);
+    }
     assert!(DThreeSpot::new(DL, DP, FRAC_PI_2, 1.0, 0.0, 0.0).is_ok());
 }
 
 #[test]
 fn filament_errors() {
-    use Kind::*;
-    assert_err(
-        FilamentSpot::new(L, P, NAN, 0.5, 10.0),
-        NonFinite,
-        "inner",
-        f64::NAN,
-    );
-    assert_err(
-        FilamentSpot::new(L, P, 0.1, INF, 10.0),
-        NonFinite,
-        "outer",
-        f64::INFINITY,
-    );
-    assert_err(
-        FilamentSpot::new(L, P, 0.1, 0.5, 0.0),
-        NotPositive,
-        "falloff",
-        0.0,
-    );
-    assert_err(
-        FilamentSpot::new(L, P, 0.1, 0.5, -3.0),
-        NotPositive,
-        "falloff",
-        -3.0,
-    );
-    assert_err(
-        DFilamentSpot::new(DL, DP, 0.1, 0.5, f64::NAN),
-        NonFinite,
-        "falloff",
-        f64::NAN,
-    );
+    assert_errors! {
+        FilamentSpot::new(L, P, NAN, 0.5, 10.0) => NonFinite("inner", f64::NAN);
+        FilamentSpot::new(L, P, 0.1, INF, 10.0) => NonFinite("outer", f64::INFINITY);
+        FilamentSpot::new(L, P, 0.1, 0.5, 0.0) => NotPositive("falloff", 0.0);
+        FilamentSpot::new(L, P, 0.1, 0.5, -3.0) => NotPositive("falloff", -3.0);
+        DFilamentSpot::new(DL, DP, 0.1, 0.5, f64::NAN) => NonFinite("falloff", f64::NAN);
+    }
     // Out-of-range angles are Filament's clamps, not errors.
     assert!(FilamentSpot::new(L, P, -7.0, 100.0, 1.0).is_ok());
     assert!(FilamentSpot::new(L, P, 0.0, 0.0, 1.0).is_ok());
@@ -1995,164 +1665,47 @@ fn filament_errors() {
 
 #[test]
 fn bevy_errors() {
-    use Kind::*;
-    assert_err(
-        BevySpot::new(L, P, 0.0, -0.1, 20.0),
-        OutOfRange,
-        "outer_angle",
-        f64::from(-0.1f32),
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, 1.6, 20.0),
-        OutOfRange,
-        "outer_angle",
-        f64::from(1.6f32),
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.5, 0.25, 20.0),
-        OutOfRange,
-        "inner_angle",
-        0.5,
-    );
-    assert_err(
-        BevySpot::new(L, P, -0.5, 0.25, 20.0),
-        OutOfRange,
-        "inner_angle",
-        -0.5,
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, 0.25, 0.0),
-        NotPositive,
-        "range",
-        0.0,
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, 0.25, -20.0),
-        NotPositive,
-        "range",
-        -20.0,
-    );
-    assert_err(
-        BevySpot::new(L, P, 0.0, NAN, 20.0),
-        NonFinite,
-        "outer_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DBevySpot::new(DL, DP, f64::NAN, 0.25, 20.0),
-        NonFinite,
-        "inner_angle",
-        f64::NAN,
-    );
-    assert_err(
-        DBevySpot::new(DL, DP, 0.0, 0.25, f64::INFINITY),
-        NonFinite,
-        "range",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        BevySpot::new(L, P, 0.0, -0.1, 20.0) => OutOfRange("outer_angle", f64::from(-0.1f32));
+        BevySpot::new(L, P, 0.0, 1.6, 20.0) => OutOfRange("outer_angle", f64::from(1.6f32));
+        BevySpot::new(L, P, 0.5, 0.25, 20.0) => OutOfRange("inner_angle", 0.5);
+        BevySpot::new(L, P, -0.5, 0.25, 20.0) => OutOfRange("inner_angle", -0.5);
+        BevySpot::new(L, P, 0.0, 0.25, 0.0) => NotPositive("range", 0.0);
+        BevySpot::new(L, P, 0.0, 0.25, -20.0) => NotPositive("range", -20.0);
+        BevySpot::new(L, P, 0.0, NAN, 20.0) => NonFinite("outer_angle", f64::NAN);
+        DBevySpot::new(DL, DP, f64::NAN, 0.25, 20.0) => NonFinite("inner_angle", f64::NAN);
+        DBevySpot::new(DL, DP, 0.0, 0.25, f64::INFINITY) => NonFinite("range", f64::INFINITY);
+    }
     assert!(BevySpot::new(L, P, 0.0, 0.0, 1.0).is_ok());
 }
 
 #[test]
 fn unreal_errors() {
-    use Kind::*;
-    assert_err(
-        UnrealSpot::new(L, P, NAN, 45.0, 1000.0),
-        NonFinite,
-        "inner_cone_angle",
-        f64::NAN,
-    );
-    assert_err(
-        UnrealSpot::new(L, P, 0.0, -INF, 1000.0),
-        NonFinite,
-        "outer_cone_angle",
-        f64::NEG_INFINITY,
-    );
-    assert_err(
-        UnrealSpot::new(L, P, 0.0, 45.0, 0.0),
-        NotPositive,
-        "attenuation_radius",
-        0.0,
-    );
-    assert_err(
-        UnrealSpot::new(L, P, 0.0, 45.0, -5.0),
-        NotPositive,
-        "attenuation_radius",
-        -5.0,
-    );
-    assert_err(
-        DUnrealSpot::new(DL, DP, 0.0, 45.0, f64::NAN),
-        NonFinite,
-        "attenuation_radius",
-        f64::NAN,
-    );
+    assert_errors! {
+        UnrealSpot::new(L, P, NAN, 45.0, 1000.0) => NonFinite("inner_cone_angle", f64::NAN);
+        UnrealSpot::new(L, P, 0.0, -INF, 1000.0) => NonFinite("outer_cone_angle", f64::NEG_INFINITY);
+        UnrealSpot::new(L, P, 0.0, 45.0, 0.0) => NotPositive("attenuation_radius", 0.0);
+        UnrealSpot::new(L, P, 0.0, 45.0, -5.0) => NotPositive("attenuation_radius", -5.0);
+        DUnrealSpot::new(DL, DP, 0.0, 45.0, f64::NAN) => NonFinite("attenuation_radius", f64::NAN);
+    }
     // Out-of-range angles are Unreal's clamps, not errors.
     assert!(UnrealSpot::new(L, P, 120.0, -40.0, 10.0).is_ok());
 }
 
 #[test]
 fn godot_errors() {
-    use Kind::*;
-    assert_err(
-        GodotSpot::new(L, P, 0.0, 1.0, 5.0, 1.0),
-        NotPositive,
-        "spot_angle",
-        0.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, -45.0, 1.0, 5.0, 1.0),
-        NotPositive,
-        "spot_angle",
-        -45.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 120.0, 1.0, 5.0, 1.0),
-        OutOfRange,
-        "spot_angle",
-        120.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 0.0, 5.0, 1.0),
-        NotPositive,
-        "spot_attenuation",
-        0.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, -1.0, 5.0, 1.0),
-        NotPositive,
-        "spot_attenuation",
-        -1.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 1.0, 0.0, 1.0),
-        NotPositive,
-        "range",
-        0.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 1.0, -5.0, 1.0),
-        NotPositive,
-        "range",
-        -5.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, 1.0, 5.0, -1.0),
-        Negative,
-        "attenuation",
-        -1.0,
-    );
-    assert_err(
-        GodotSpot::new(L, P, 45.0, NAN, 5.0, 1.0),
-        NonFinite,
-        "spot_attenuation",
-        f64::NAN,
-    );
-    assert_err(
-        DGodotSpot::new(DL, DP, 45.0, 1.0, 5.0, f64::INFINITY),
-        NonFinite,
-        "attenuation",
-        f64::INFINITY,
-    );
+    assert_errors! {
+        GodotSpot::new(L, P, 0.0, 1.0, 5.0, 1.0) => NotPositive("spot_angle", 0.0);
+        GodotSpot::new(L, P, -45.0, 1.0, 5.0, 1.0) => NotPositive("spot_angle", -45.0);
+        GodotSpot::new(L, P, 120.0, 1.0, 5.0, 1.0) => OutOfRange("spot_angle", 120.0);
+        GodotSpot::new(L, P, 45.0, 0.0, 5.0, 1.0) => NotPositive("spot_attenuation", 0.0);
+        GodotSpot::new(L, P, 45.0, -1.0, 5.0, 1.0) => NotPositive("spot_attenuation", -1.0);
+        GodotSpot::new(L, P, 45.0, 1.0, 0.0, 1.0) => NotPositive("range", 0.0);
+        GodotSpot::new(L, P, 45.0, 1.0, -5.0, 1.0) => NotPositive("range", -5.0);
+        GodotSpot::new(L, P, 45.0, 1.0, 5.0, -1.0) => Negative("attenuation", -1.0);
+        GodotSpot::new(L, P, 45.0, NAN, 5.0, 1.0) => NonFinite("spot_attenuation", f64::NAN);
+        DGodotSpot::new(DL, DP, 45.0, 1.0, 5.0, f64::INFINITY) => NonFinite("attenuation", f64::INFINITY);
+    }
     assert!(GodotSpot::new(L, P, 90.0, 1.0, 5.0, 0.0).is_ok());
 }
 
@@ -2206,114 +1759,10 @@ fn every_profile_rejects_no_axis_and_non_finite_positions() {
 
 /// Builds the case's light (`f32` or `f64`), keeping only the error.
 fn build_result(case: &Case, f32_inputs: bool) -> Result<(), Error> {
-    macro_rules! build {
-        ($conv:ident, $F:ty, $Mitsuba:ident, $Cycles:ident, $LuxCore:ident, $Pbrt:ident, $Pbrt3:ident,
-         $Gltf:ident, $Three:ident, $Filament:ident, $Bevy:ident, $Unreal:ident, $Godot:ident) => {{
-            let (l, p) = ($conv(case.location), $conv(case.point_at));
-            match case.params {
-                Params::Mitsuba {
-                    cutoff_angle: a,
-                    beam_width: b,
-                } => $Mitsuba::new(l, p, a as $F, b as $F).map(drop),
-                Params::Cycles {
-                    spot_size: a,
-                    spot_blend: b,
-                } => $Cycles::new(l, p, a as $F, b as $F).map(drop),
-                Params::LuxCore {
-                    cone_angle: a,
-                    cone_delta_angle: b,
-                } => $LuxCore::new(l, p, a as $F, b as $F).map(drop),
-                Params::Pbrt {
-                    cone_angle: a,
-                    cone_delta_angle: b,
-                } => $Pbrt::new(l, p, a as $F, b as $F).map(drop),
-                Params::Pbrt3 {
-                    cone_angle: a,
-                    cone_delta_angle: b,
-                } => $Pbrt3::new(l, p, a as $F, b as $F).map(drop),
-                Params::Gltf {
-                    inner_cone_angle: a,
-                    outer_cone_angle: b,
-                    range,
-                } => $Gltf::new(l, p, a as $F, b as $F, range.map(|r| r as $F)).map(drop),
-                Params::Three {
-                    angle,
-                    penumbra,
-                    decay,
-                    distance,
-                } => $Three::new(
-                    l,
-                    p,
-                    angle as $F,
-                    penumbra as $F,
-                    decay as $F,
-                    distance as $F,
-                )
-                .map(drop),
-                Params::Filament {
-                    inner,
-                    outer,
-                    falloff,
-                } => $Filament::new(l, p, inner as $F, outer as $F, falloff as $F).map(drop),
-                Params::Bevy {
-                    inner_angle,
-                    outer_angle,
-                    range,
-                } => $Bevy::new(l, p, inner_angle as $F, outer_angle as $F, range as $F).map(drop),
-                Params::Unreal {
-                    inner_cone_angle: a,
-                    outer_cone_angle: b,
-                    attenuation_radius: r,
-                } => $Unreal::new(l, p, a as $F, b as $F, r as $F).map(drop),
-                Params::Godot {
-                    spot_angle,
-                    spot_attenuation,
-                    range,
-                    attenuation,
-                } => $Godot::new(
-                    l,
-                    p,
-                    spot_angle as $F,
-                    spot_attenuation as $F,
-                    range as $F,
-                    attenuation as $F,
-                )
-                .map(drop),
-            }
-        }};
-    }
     if f32_inputs {
-        build!(
-            vec3,
-            f32,
-            MitsubaSpot,
-            CyclesSpot,
-            LuxCoreSpot,
-            PbrtSpot,
-            Pbrt3Spot,
-            GltfSpot,
-            ThreeSpot,
-            FilamentSpot,
-            BevySpot,
-            UnrealSpot,
-            GodotSpot
-        )
+        try_light32(case, Accuracy::Precise, None).map(drop)
     } else {
-        build!(
-            dvec3,
-            f64,
-            DMitsubaSpot,
-            DCyclesSpot,
-            DLuxCoreSpot,
-            DPbrtSpot,
-            DPbrt3Spot,
-            DGltfSpot,
-            DThreeSpot,
-            DFilamentSpot,
-            DBevySpot,
-            DUnrealSpot,
-            DGodotSpot
-        )
+        try_light64(case, Accuracy::Precise, None).map(drop)
     }
 }
 

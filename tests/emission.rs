@@ -24,20 +24,17 @@ use std::fmt::Write as _;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_PRECISE};
+use common::{RefSpot, Tier, F32_FAST, F32_PRECISE, F64_FAST, F64_PRECISE};
 use proptest::prelude::*;
 use reference::{
-    add, angle_between, angle_versine, azimuth, cross, dot, frame, norm, normalized, pearson,
-    scale, sub, versine_between, CylProfile, SplitMix64, SpotProfile,
+    add, angle_between, angle_versine, azimuth, cross, dot, frame, norm, normalized_by_inverse,
+    pearson, scale, sub, versine_between, CylProfile, Rng, SpotProfile,
 };
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{
     Accuracy, CylinderLight, DCylinderLight, DEmission, DPointLight, DSpotLight, Emission, Error,
     PointLight, SpotLight,
 };
-
-/// The f64 lights' Fast tier is held to the f32 Precise bound.
-const F64_FAST: Tier = F32_PRECISE;
 
 /// How many failures a test lists before it stops listing.
 const MAX_LISTED: usize = 12;
@@ -48,6 +45,35 @@ fn pow2(e: i32) -> f64 {
 
 // ---------------------------------------------------------------------------
 // The cases of the issue.
+
+/// `light64`/`light32` on a case type: its light of either width, built
+/// from the case's radius, falloff and tightness at `accuracy` (the `f32`
+/// light takes them `as f32`).
+macro_rules! case_lights {
+    ($Case:ident, $D:ident, $L:ident) => {
+        impl $Case {
+            fn light64(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> $D {
+                $D::builder(DVec3::from_array(location), DVec3::from_array(point_at))
+                    .radius(self.radius)
+                    .falloff(self.falloff)
+                    .tightness(self.tightness)
+                    .accuracy(accuracy)
+                    .build()
+                    .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
+            }
+
+            fn light32(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> $L {
+                $L::builder(vec3(location), vec3(point_at))
+                    .radius(self.radius as f32)
+                    .falloff(self.falloff as f32)
+                    .tightness(self.tightness as f32)
+                    .accuracy(accuracy)
+                    .build()
+                    .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
+            }
+        }
+    };
+}
 
 #[derive(Clone, Copy, Debug)]
 struct SpotCase {
@@ -112,27 +138,9 @@ impl SpotCase {
             self.radius, self.falloff, self.tightness
         )
     }
-
-    fn light64(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> DSpotLight {
-        DSpotLight::builder(DVec3::from_array(location), DVec3::from_array(point_at))
-            .radius(self.radius)
-            .falloff(self.falloff)
-            .tightness(self.tightness)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
-
-    fn light32(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> SpotLight {
-        SpotLight::builder(vec3(location), vec3(point_at))
-            .radius(self.radius as f32)
-            .falloff(self.falloff as f32)
-            .tightness(self.tightness as f32)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
 }
+
+case_lights!(SpotCase, DSpotLight, SpotLight);
 
 #[derive(Clone, Copy, Debug)]
 struct CylCase {
@@ -178,27 +186,9 @@ impl CylCase {
             self.radius, self.falloff, self.tightness
         )
     }
-
-    fn light64(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> DCylinderLight {
-        DCylinderLight::builder(DVec3::from_array(location), DVec3::from_array(point_at))
-            .radius(self.radius)
-            .falloff(self.falloff)
-            .tightness(self.tightness)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
-
-    fn light32(self, location: [f64; 3], point_at: [f64; 3], accuracy: Accuracy) -> CylinderLight {
-        CylinderLight::builder(vec3(location), vec3(point_at))
-            .radius(self.radius as f32)
-            .falloff(self.falloff as f32)
-            .tightness(self.tightness as f32)
-            .accuracy(accuracy)
-            .build()
-            .unwrap_or_else(|e| panic!("{}: {e}", self.name()))
-    }
 }
+
+case_lights!(CylCase, DCylinderLight, CylinderLight);
 
 /// Placements: `(location, point_at)`. Every coordinate is exact in `f32`.
 /// The first has the axis +z from the origin; the second a tilted axis
@@ -1009,7 +999,7 @@ impl Histogram {
 /// with SplitMix64 coordinates, histogrammed and tested against the
 /// reference profile's cell masses.
 fn chi2_case(case: Chi2Case, seed: u64, alpha: f64) -> (String, Option<String>) {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Rng::new(seed);
     let mut draw = || [rng.unit(), rng.unit()];
     let n = CHI2_SAMPLES;
     let (hist, expected) = match case {
@@ -1350,7 +1340,7 @@ fn densities_integrate_to_one() {
 /// Sample coordinates for the per-sample checks: seeded uniform pairs,
 /// and every pair of the edge values.
 fn sample_coordinates(seed: u64, n: usize) -> Vec<[f64; 2]> {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Rng::new(seed);
     let mut u: Vec<[f64; 2]> = (0..n).map(|_| [rng.unit(), rng.unit()]).collect();
     for a in EDGE_U {
         for b in EDGE_U {
@@ -1401,8 +1391,11 @@ impl EngineCheck<'_> {
             let theta = reference.angle(p);
             // The direction's own rounding (at most a unit roundoff of
             // its length) and the angle between it and the point's.
-            let moved =
-                L::UNIT * 1.01 + angle_between(normalized(sub(p, l)), normalized(ray.direction));
+            let moved = L::UNIT * 1.01
+                + angle_between(
+                    normalized_by_inverse(sub(p, l)),
+                    normalized_by_inverse(ray.direction),
+                );
             let slack = angle_tolerance(&self.tier, theta);
             let tol = self.tier.tolerance(reference, theta)
                 + reference.spread(theta, moved)
@@ -1439,7 +1432,7 @@ impl EngineCheck<'_> {
         self.weight(light, u, &ray);
         let prof = c.profile();
         let l = light.location64();
-        let a = normalized(sub(placement.1, placement.0));
+        let a = normalized_by_inverse(sub(placement.1, placement.0));
         let target = ray.pdf * light.power64();
         for k in [1.0, 10.0] {
             let p = light.round(add(ray.origin, scale(ray.direction, k)));
@@ -1586,7 +1579,7 @@ fn weight_is_power_and_matches_the_attenuation() {
 /// floats of the light's type, and a finer geometric walk) around the
 /// inner/band split, near 0 and near 1.
 fn sorted_coordinates(seed: u64, split: Option<f64>, f32_values: bool) -> Vec<f64> {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Rng::new(seed);
     let mut u: Vec<f64> = (0..88_000)
         .map(|_| {
             if f32_values {
