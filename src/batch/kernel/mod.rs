@@ -29,7 +29,6 @@ pub(crate) use cos::{cos_scalar, CosBatch};
 pub(crate) use direct::Accumulate;
 pub(crate) use direct::{direction, Towards};
 
-
 use super::lanes::powi_chain;
 use super::lanes::Lanes;
 use super::{BatchReal, Kernel, LaneJob};
