@@ -2,8 +2,14 @@
 //! redrawn from the crate, plus an oblique spot rendered on a plane.
 //!
 //! ```text
+//! cargo run --release -p spotlight-figures [-- OUT_DIR]
 //! cargo run --release --example figures [-- OUT_DIR]
 //! ```
+//!
+//! The first builds this file as the binary of the workspace member
+//! `readme-figures/`, which needs neither criterion nor proptest (the main
+//! crate's dev-dependencies, which every example builds): the README's
+//! first command.
 //!
 //! Writes into `OUT_DIR` (default `figures/`, created if needed) and prints
 //! each file's path:
