@@ -806,6 +806,74 @@ widths! {
         }
     }
 
+    /// A stage so dense that every tile lists dozens of lights, each
+    /// lighting a few of its points (so the set splits its tiles into
+    /// sub-tiles): `shade_points` is still the all-pairs sum bit for bit
+    /// at cutoff 0, with the floor in tiles, in scanlines and shuffled,
+    /// with non-finite points among the finite ones.
+    #[test]
+    fn dense_scenes_are_the_all_pairs_sum_bit_for_bit() {
+        let mut rng = Rng::new(0x5B71);
+        let mut specs = Vec::new();
+        for j in 0..24 {
+            for i in 0..24 {
+                let (x, y) = (-46.0 + 4.0 * i as f64, -46.0 + 4.0 * j as f64);
+                let shape = match (i + j) % 5 {
+                    4 => Shape::Cylinder { radius: 0.5, falloff: 2.0 },
+                    _ => Shape::Spot { radius: 4.0, falloff: rng.pick(&[8.0, 12.0, 16.0]) },
+                };
+                specs.push(Spec {
+                    shape,
+                    location: [x, y, 10.0],
+                    target: [x + rng.uniform(-2.0, 2.0), y, 0.0],
+                    tightness: rng.pick(&[0.0, 1.5, 7.3]),
+                    fade: if j % 2 == 0 { Fade::Classic { distance: 10.0, power: 2.0 } } else { Fade::None },
+                    fast: rng.coin(),
+                });
+            }
+        }
+        let colors: Vec<[f64; 3]> = (0..specs.len()).map(|_| [0; 3].map(|_| rng.uniform(0.1, 1.0))).collect();
+        let (set, lights, colors) = build_set(&specs, &colors, 0.0);
+        let side = 96;
+        let floor = |tile: usize| {
+            let mut points = Vec::new();
+            for ty in (0..side).step_by(tile) {
+                for tx in (0..side).step_by(tile) {
+                    for y in ty..(ty + tile).min(side) {
+                        for x in tx..(tx + tile).min(side) {
+                            points.push(v([-48.0 + x as f64, -48.0 + y as f64, 0.0]));
+                        }
+                    }
+                }
+            }
+            points
+        };
+        let mut shuffled = floor(side);
+        for i in (1..shuffled.len()).rev() {
+            shuffled.swap(i, rng.below(i + 1));
+        }
+        for (order, mut points) in [("tiles", floor(16)), ("scanlines", floor(side)), ("shuffled", shuffled)] {
+            for k in (37..points.len()).step_by(701) {
+                points[k] = v([[f64::NAN, 0.0, 0.0], [0.0, f64::INFINITY, 0.0]][k % 2]);
+            }
+            let normals: Vec<V> = (0..points.len())
+                .map(|_| if rng.below(8) == 0 { v(rng.unit_vector_by_inverse()) } else { V::Z })
+                .collect();
+            let expected = all_pairs(&lights, &colors, &points, &normals);
+            let mut out = vec![V::splat(-1.0); points.len()];
+            set.shade_points(&points, &normals, &mut out).expect("equal lengths");
+            for i in 0..points.len() {
+                assert!(
+                    same_bits(out[i], expected[i]),
+                    "{order}, point {i} {:?}: shade_points {:?}, all pairs {:?}",
+                    points[i], out[i], expected[i]
+                );
+            }
+            let lit = expected.iter().filter(|e| **e != V::ZERO).count();
+            assert!(lit > points.len() / 2, "{order}: only {lit} points lit");
+        }
+    }
+
     proptest! {
         #![proptest_config(config(6))]
 

@@ -23,6 +23,9 @@
 
 use super::bounds::{cone_may_meet_box, cone_meets_box, cylinder_meets_box, Aabb};
 use super::reach::{Reach, Shape};
+use super::tile::{Balls, SUBS};
+use crate::batch::lanes::Lanes;
+use crate::batch::LaneJob;
 use std::vec::Vec;
 
 /// The most lights in a leaf.
@@ -183,6 +186,87 @@ pub(crate) fn reach_meets_ball(r: &Reach, c: [f64; 3], radius: f64) -> bool {
     }
 }
 
+/// [`reach_meets_ball`] for `V::WIDTH` balls at once: bit `i` is set if the
+/// reach may meet ball `i` (centre `c[..][i]`, radius `radius[i]`). The
+/// same tests without the early exits, so that they run in vector
+/// registers (the scalar one keeps its exits: on a tile's list of lights
+/// they save a third of its time). A test checks that both agree.
+#[inline(always)]
+fn reach_meets_lanes<V: Lanes<Real = f64>>(r: &Reach, c: [V; 3], radius: V) -> u64 {
+    let v = [0, 1, 2].map(|i| c[i] - V::splat(r.apex[i]));
+    let [w0, w1, w2] = r.axis.map(V::splat);
+    let dist2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    let dist = dist2.sqrt();
+    // The distance along the axis.
+    let k = v[0] * w0 + v[1] * w1 + v[2] * w2;
+    let range = V::splat(r.range);
+    let holds_apex = V::bitmask(dist2.le(radius * radius));
+    let reached = match r.shape {
+        Shape::Cone { cos, sin, .. } => {
+            let in_range = V::bitmask((dist - radius).le(range));
+            if cos <= 0.0 {
+                // Past 90° α + β (below) may pass π: keep the light.
+                in_range
+            } else {
+                // The ball subtends β = asin(radius/dist) from the apex: it
+                // meets the cone iff the angle to its centre is at most
+                // α + β, i.e. k >= cos α · √(dist² − radius²) − sin α ·
+                // radius. (Where the ball holds the apex the root's
+                // argument is negative: `holds_apex` answers there.)
+                let root = (dist2 - radius * radius).max(V::splat(0.0)).sqrt();
+                let edge = V::splat(cos) * root - V::splat(sin) * radius;
+                in_range & V::bitmask(edge.le(k))
+            }
+        }
+        Shape::Cylinder { radius: reach } => {
+            // The distance from the axis line by the cross product (no
+            // cancellation), with the axis's rounding as slack.
+            let x = [
+                v[1] * w2 - v[2] * w1,
+                v[2] * w0 - v[0] * w2,
+                v[0] * w1 - v[1] * w0,
+            ];
+            let off_axis = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+            let slack = V::splat(r.slack) * (V::splat(reach) + dist + radius);
+            let zero = V::splat(0.0);
+            V::bitmask((zero - slack).le(k + radius))
+                & V::bitmask((k - radius).le(range + slack))
+                & V::bitmask((off_axis - radius).le(V::splat(reach) + slack))
+        }
+        Shape::Sphere => V::bitmask((dist - radius).le(range)),
+    };
+    holds_apex | reached
+}
+
+/// The ball tests of a tile's lights on its sub-tiles, all in one call to
+/// the vector kernels: `masks[j]` gets bit `s` if light `ids[j]`'s reach
+/// may meet sub-tile `s`'s ball and that sub-tile holds a finite point.
+pub(crate) struct BallTests<'a> {
+    pub(crate) reaches: &'a [Reach],
+    pub(crate) ids: &'a [u32],
+    pub(crate) balls: &'a Balls,
+    pub(crate) masks: &'a mut [u32],
+}
+
+impl LaneJob<f64> for BallTests<'_> {
+    #[inline(always)]
+    fn run<V: Lanes<Real = f64>>(self) {
+        for (mask, &i) in self.masks.iter_mut().zip(self.ids) {
+            let r = &self.reaches[i as usize];
+            let mut bits = 0;
+            for s in (0..SUBS).step_by(V::WIDTH) {
+                let c = self
+                    .balls
+                    .centres
+                    .each_ref()
+                    .map(|axis| V::load(&axis[s..]));
+                bits |= reach_meets_lanes(r, c, V::load(&self.balls.radii[s..])) << s;
+            }
+            *mask = bits as u32 & self.balls.live;
+        }
+    }
+}
+
 /// A node: a leaf's lights are `order[first..first + count]`; an inner
 /// node's children are the next node and node `first`.
 #[derive(Clone, Copy, Debug)]
@@ -340,5 +424,114 @@ impl Bvh {
     pub(crate) fn memory(&self) -> usize {
         self.nodes.capacity() * core::mem::size_of::<Node>()
             + self.order.capacity() * core::mem::size_of::<u32>()
+    }
+}
+
+#[cfg(test)]
+#[path = "../../tests/common/rng.rs"]
+mod rng;
+
+#[cfg(test)]
+mod tests {
+    use super::rng;
+    use super::*;
+
+    /// A random reach of each shape, with finite and infinite ranges.
+    fn random_reach(rng: &mut rng::Rng) -> Reach {
+        let apex = [0; 3].map(|_| rng.uniform(-10.0, 10.0));
+        let axis = rng.unit_vector();
+        let range = if rng.coin() {
+            f64::INFINITY
+        } else {
+            rng.log_uniform(0.1, 100.0)
+        };
+        let shape = match rng.below(3) {
+            0 => {
+                // Up to a little past 90°, as a light reaching 90° has.
+                let half_angle = rng.uniform(1e-4, 1.6);
+                Shape::Cone {
+                    half_angle,
+                    cos: libm::cos(half_angle),
+                    sin: libm::sin(half_angle),
+                }
+            }
+            1 => Shape::Cylinder {
+                radius: rng.log_uniform(0.01, 10.0),
+            },
+            _ => Shape::Sphere,
+        };
+        Reach {
+            apex,
+            axis,
+            shape,
+            range,
+            slack: rng.pick(&[0.0, libm::ldexp(1.0, -18)]),
+        }
+    }
+
+    /// The vector ball tests say what the scalar one says, ball by ball,
+    /// on every lane type this CPU has: the one decides which tile a light
+    /// is kept for, the other which sub-tiles it runs on.
+    #[test]
+    fn vector_ball_tests_agree_with_the_scalar_one() {
+        let mut rng = rng::Rng::new(0xBA11);
+        let kernels = [crate::Kernel::Portable, crate::Kernel::best()];
+        let (mut met, mut missed) = (0, 0);
+        for _ in 0..2000 {
+            let reaches: std::vec::Vec<Reach> = (0..4).map(|_| random_reach(&mut rng)).collect();
+            let ids = [0u32, 1, 2, 3];
+            let mut balls = Balls {
+                centres: [[0.0; SUBS]; 3],
+                radii: [0.0; SUBS],
+                live: (rng.next_u64() as u32) & ((1 << SUBS) - 1),
+            };
+            for s in 0..SUBS {
+                for axis in &mut balls.centres {
+                    axis[s] = rng.uniform(-30.0, 30.0);
+                }
+                balls.radii[s] = rng.log_uniform(0.01, 10.0);
+            }
+            let Balls {
+                centres,
+                radii,
+                live,
+            } = &balls;
+            let live = *live;
+            for kernel in kernels {
+                let mut masks = [0u32; 4];
+                let tests = BallTests {
+                    reaches: &reaches,
+                    ids: &ids,
+                    balls: &balls,
+                    masks: &mut masks,
+                };
+                <f64 as crate::batch::BatchReal>::run_on(kernel, tests);
+                for (j, r) in reaches.iter().enumerate() {
+                    for s in 0..SUBS {
+                        let c = [centres[0][s], centres[1][s], centres[2][s]];
+                        let scalar = reach_meets_ball(r, c, radii[s]);
+                        let expected = scalar && live & (1 << s) != 0;
+                        let got = masks[j] & (1 << s) != 0;
+                        assert_eq!(
+                            got, expected,
+                            "{kernel:?}, reach {r:?}, ball {c:?} {}",
+                            radii[s]
+                        );
+                        if live & (1 << s) != 0 {
+                            if scalar {
+                                met += 1
+                            } else {
+                                missed += 1
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // Both answers are common, so the comparison bites.
+        assert!(
+            met > 10_000 && missed > 10_000,
+            "{met} met, {missed} missed"
+        );
     }
 }

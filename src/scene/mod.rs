@@ -24,6 +24,7 @@ mod gpu;
 mod light;
 mod reach;
 mod set;
+mod tile;
 
 pub use light::{DLight, Light};
 use set::Core;

@@ -10,10 +10,12 @@ use std::vec::Vec;
 
 use super::alias::Alias;
 use super::bounds::Aabb;
-use super::bvh::{reach_meets_ball, Bvh};
+use super::bvh::{reach_meets_ball, BallTests, Bvh};
 use super::light::SceneLight;
 use super::reach::Reach;
+use super::tile::{is_finite, pad_point, Tile, TILE};
 use crate::batch::kernel::MAX_WIDTH;
+use crate::batch::{BatchReal, Kernel};
 use crate::error::{finite, non_negative, same_lengths, Error};
 use crate::real::Real;
 
@@ -39,14 +41,11 @@ impl LightId {
     }
 }
 
-/// How many points a tile holds: the points shaded together, culled by
-/// their common box. Tiles are runs of consecutive points, so points that
-/// are near each other in the slice should be near each other in space
-/// (a renderer's screen tiles or buckets are).
-pub(crate) const TILE: usize = 256;
-
 /// Tiles a hierarchy query serves (see [`Core::shade`]).
 const GROUP: usize = 4;
+
+/// A tile reached by more lights than this is split (see [`Tile`]).
+const SPLIT: usize = 24;
 
 /// A point type with three coordinates: `Vec3` or `DVec3`.
 pub(crate) trait Xyz<F>: Copy {
@@ -83,15 +82,8 @@ pub(crate) struct Core<L: SceneLight> {
     hierarchy: OnceLock<Bvh>,
     /// Built on the first light sample after a push.
     alias: OnceLock<Alias>,
-}
-
-/// One tile's points and normals as structure-of-arrays, padded to whole
-/// vectors; the pad repeats a point of the tile, with a zero normal.
-struct Tile<F> {
-    xyz: [[F; TILE]; 3],
-    normal: [[F; TILE]; 3],
-    len: usize,
-    padded: usize,
+    /// The vector kernel of the tiles' ball tests.
+    kernel: Kernel,
 }
 
 impl<L: SceneLight> Core<L> {
@@ -111,6 +103,7 @@ impl<L: SceneLight> Core<L> {
             cutoff,
             hierarchy: OnceLock::new(),
             alias: OnceLock::new(),
+            kernel: Kernel::best(),
         })
     }
 
@@ -235,15 +228,15 @@ impl<L: SceneLight> Core<L> {
 
     /// Shades `points` (lengths checked), tile by tile.
     pub(crate) fn shade<P: Xyz<L::F>>(&self, points: &[P], normals: &[P], out: &mut [P]) {
-        self.cull(points, |range, ids| {
+        self.cull(points, |range, reached| {
             let out = &mut out[range.clone()];
-            match ids {
+            let (points, normals) = (&points[range.clone()], &normals[range]);
+            match reached {
                 None => out.fill(P::from_xyz([L::F::ZERO; 3])),
-                Some(ids) => self.shade_tile(
-                    &Tile::new(&points[range.clone()], &normals[range]),
-                    ids,
-                    out,
-                ),
+                Some((ids, bounds)) if ids.len() > SPLIT => {
+                    self.shade_tile(&Tile::split(points, normals, bounds), ids, out)
+                }
+                Some((ids, _)) => self.shade_tile(&Tile::new(points, normals), ids, out),
             }
         });
     }
@@ -252,18 +245,24 @@ impl<L: SceneLight> Core<L> {
     /// tiles would be shaded with (for the benches, which time it).
     pub(crate) fn cull_only<P: Xyz<L::F>>(&self, points: &[P]) -> usize {
         let mut count = 0;
-        self.cull(points, |_, ids| count += ids.map_or(0, <[u32]>::len));
+        self.cull(points, |_, reached| {
+            count += reached.map_or(0, |(ids, _)| ids.len())
+        });
         count
     }
 
     /// Calls `tile` for each tile of `points` (its index range) with the
-    /// lights, sorted, that may reach it; `None` for a tile without a
-    /// finite point.
+    /// lights, sorted, that may reach it and the box of its finite points;
+    /// `None` for a tile without a finite point.
     ///
     /// Tiles come in groups of [`GROUP`]: one query of the hierarchy for
     /// the group's box, then each tile keeps the group's lights that may
     /// reach its bounding ball, a cheaper test than a query per tile.
-    fn cull<P: Xyz<L::F>>(&self, points: &[P], mut tile: impl FnMut(Range<usize>, Option<&[u32]>)) {
+    fn cull<P: Xyz<L::F>>(
+        &self,
+        points: &[P],
+        mut tile: impl FnMut(Range<usize>, Option<(&[u32], &Aabb)>),
+    ) {
         let (mut group_ids, mut ids) = (Vec::new(), Vec::new());
         for (g, group) in points.chunks(GROUP * TILE).enumerate() {
             let group_start = g * GROUP * TILE;
@@ -287,7 +286,7 @@ impl<L: SceneLight> Core<L> {
                         .copied()
                         .filter(|&i| reach_meets_ball(&self.reaches[i as usize], centre, radius)),
                 );
-                tile(range, Some(&ids));
+                tile(range, Some((&ids, &bounds)));
             }
         }
     }
@@ -314,29 +313,41 @@ impl<L: SceneLight> Core<L> {
 
     /// Shades one tile with the lights `ids` (sorted), into `out`.
     fn shade_tile<P: Xyz<L::F>>(&self, tile: &Tile<L::F>, ids: &[u32], out: &mut [P]) {
-        let n = tile.padded;
         let [xs, ys, zs] = &tile.xyz;
         let [nx, ny, nz] = &tile.normal;
+        let mut masks = std::vec![1u32; ids.len()];
+        if let Some(balls) = tile.balls() {
+            let tests = BallTests {
+                reaches: &self.reaches,
+                ids,
+                balls,
+                masks: &mut masks,
+            };
+            f64::run_on(self.kernel, tests);
+        }
         let mut a = [L::F::ZERO; TILE];
         let mut acc = [[L::F::ZERO; TILE]; 3];
-        for &i in ids.iter() {
+        for (&i, &mask) in ids.iter().zip(&masks) {
             let (light, color) = (&self.lights[i as usize], self.colors[i as usize]);
             if color.iter().all(|&c| c == L::F::ZERO) {
                 continue; // adds zeros only
             }
-            light.attenuate(&xs[..n], &ys[..n], &zs[..n], &mut a[..n]);
+            let r = tile.span(mask);
+            if r.is_empty() {
+                continue;
+            }
+            let a = &mut a[r.clone()];
+            light.attenuate(&xs[r.clone()], &ys[r.clone()], &zs[r.clone()], a);
             let [ar, ag, ab] = &mut acc;
             light.accumulate(
                 color,
-                &a[..n],
-                [&xs[..n], &ys[..n], &zs[..n]],
-                [&nx[..n], &ny[..n], &nz[..n]],
-                [&mut ar[..n], &mut ag[..n], &mut ab[..n]],
+                a,
+                [&xs[r.clone()], &ys[r.clone()], &zs[r.clone()]],
+                [&nx[r.clone()], &ny[r.clone()], &nz[r.clone()]],
+                [&mut ar[r.clone()], &mut ag[r.clone()], &mut ab[r]],
             );
         }
-        for (i, o) in out.iter_mut().enumerate().take(tile.len) {
-            *o = P::from_xyz([acc[0][i], acc[1][i], acc[2][i]]);
-        }
+        tile.write(&acc, out);
     }
 
     /// Calls `visit` with each light that reaches at least one of
@@ -386,21 +397,6 @@ impl<L: SceneLight> Core<L> {
     }
 }
 
-/// What a run of points is padded to whole vectors with: its first
-/// finite point (or the origin), so that no lane of the pad takes a slow
-/// path.
-fn pad_point<F: Real, P: Xyz<F>>(points: &[P]) -> [F; 3] {
-    points
-        .iter()
-        .map(|p| p.xyz())
-        .find(is_finite)
-        .unwrap_or([F::ZERO; 3])
-}
-
-fn is_finite<F: Real>(p: &[F; 3]) -> bool {
-    p.iter().all(|c| c.to_f64().is_finite())
-}
-
 /// The box of the points with finite coordinates, or `None` if there are
 /// none (the others are dark for every light).
 fn finite_bounds<F: Real>(points: impl Iterator<Item = [F; 3]> + Clone) -> Option<Aabb> {
@@ -440,31 +436,4 @@ fn checked_corner<F: Real>(names: [&'static str; 3], c: [F; 3]) -> Result<[f64; 
         finite(names[1], c[1].to_f64())?,
         finite(names[2], c[2].to_f64())?,
     ])
-}
-
-impl<F: Real> Tile<F> {
-    /// The tile of up to [`TILE`] points, padded with its first finite
-    /// point (or the origin) and zero normals.
-    fn new<P: Xyz<F>>(points: &[P], normals: &[P]) -> Self {
-        let len = points.len();
-        let padded = len.next_multiple_of(MAX_WIDTH);
-        let pad = pad_point(points);
-        let mut tile = Tile {
-            xyz: [[F::ZERO; TILE]; 3],
-            normal: [[F::ZERO; TILE]; 3],
-            len,
-            padded,
-        };
-        for (i, (p, n)) in points.iter().zip(normals).enumerate() {
-            let (p, n) = (p.xyz(), n.xyz());
-            for c in 0..3 {
-                tile.xyz[c][i] = p[c];
-                tile.normal[c][i] = n[c];
-            }
-        }
-        for (column, &c) in tile.xyz.iter_mut().zip(&pad) {
-            column[len..padded].fill(c);
-        }
-        tile
-    }
 }
