@@ -41,20 +41,20 @@ const ACOS_SLACK: f64 = 3e-8;
 
 /// A node's bounds on every reach below it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Bound {
-    apexes: Aabb,
-    axis: [f64; 3],
+pub(crate) struct Bound {
+    pub(crate) apexes: Aabb,
+    pub(crate) axis: [f64; 3],
     /// `θ`; `π` or more means every direction.
-    half_angle: f64,
+    pub(crate) half_angle: f64,
     cos: f64,
     /// `range²`.
     range2: f64,
-    range: f64,
+    pub(crate) range: f64,
 }
 
 impl Bound {
     /// The bound of one light's reach.
-    fn of(r: &Reach) -> Bound {
+    pub(crate) fn of(r: &Reach) -> Bound {
         let (apexes, half_angle, range) = match r.shape {
             Shape::Cone { half_angle, .. } => (Aabb::point(r.apex), half_angle, r.range),
             // A ray swept over a disc of the radius, with room for the
@@ -84,7 +84,7 @@ impl Bound {
     }
 
     /// The bound of several lights' bounds.
-    fn merge(bounds: &[Bound]) -> Bound {
+    pub(crate) fn merge(bounds: &[Bound]) -> Bound {
         let mut apexes = bounds[0].apexes;
         let mut sum = [0.0; 3];
         let mut range: f64 = 0.0;

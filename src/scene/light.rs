@@ -2,6 +2,7 @@
 //! set asks of it.
 
 use super::reach::{self, Reach, ReachInputs};
+use super::sampler::FadeBound;
 use crate::error::Error;
 use crate::lights::attenuation::Attenuation;
 use crate::real::KernelReal;
@@ -18,6 +19,14 @@ pub(crate) trait SceneLight: Copy + Send + Sync {
     fn reach(&self, cutoff: f64) -> Reach;
     /// Its total emission, without fade (see the lights' `power`).
     fn power(&self) -> f64;
+    /// Its fade, for the many-light sampler's distance bounds.
+    fn fade(&self) -> FadeBound;
+    /// Whether its light arrives along its axis, from everywhere at once (a
+    /// cylinder light), rather than from its location.
+    fn is_parallel(&self) -> bool;
+    /// The attenuation at one point and the unit direction towards the
+    /// light there (the light's `intensity` and `light_direction`).
+    fn at(&self, point: [Self::F; 3]) -> (Self::F, [Self::F; 3]);
     /// The attenuation at structure-of-arrays points (equal lengths).
     fn attenuate(&self, xs: &[Self::F], ys: &[Self::F], zs: &[Self::F], out: &mut [Self::F]);
     /// Adds `color · a · max(0, N·L)` to `acc`, point by point.
@@ -167,6 +176,24 @@ macro_rules! light_enum {
                     $Light::Cylinder(l) => l.emission().power(),
                     $Light::Point(_) => crate::emission::FOUR_PI,
                 }
+            }
+
+            fn fade(&self) -> FadeBound {
+                let fade = match self {
+                    $Light::Spot(l) => l.exact_model().fade,
+                    $Light::Cylinder(l) => l.exact_model().fade,
+                    $Light::Point(l) => l.exact_model().fade,
+                };
+                FadeBound::of(&fade)
+            }
+
+            fn is_parallel(&self) -> bool {
+                matches!(self, $Light::Cylinder(_))
+            }
+
+            fn at(&self, point: [$F; 3]) -> ($F, [$F; 3]) {
+                let p = glam::$V::from_array(point);
+                (self.intensity(p), self.light_direction(p).to_array())
             }
 
             fn reach(&self, cutoff: f64) -> Reach {

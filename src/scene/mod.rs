@@ -23,6 +23,7 @@ mod bvh;
 mod gpu;
 mod light;
 mod reach;
+mod sampler;
 mod set;
 mod tile;
 
@@ -31,6 +32,18 @@ use set::Core;
 pub use set::LightId;
 
 use crate::error::Error;
+use crate::real::Real;
+
+/// A probability in `F`: rounded, but never from positive to 0 (the
+/// smallest normal `f32` then).
+fn probability<F: Real>(p: f64) -> F {
+    let q = F::from_f64(p);
+    if p > 0.0 && q == F::ZERO {
+        F::from_f64(f64::from(f32::MIN_POSITIVE))
+    } else {
+        q
+    }
+}
 
 /// Generates a light set type and its visitor item for one float width.
 macro_rules! light_set {
@@ -206,6 +219,101 @@ macro_rules! light_set {
             /// picks the light `id` (0 for an id the set does not have).
             pub fn light_pdf(&self, id: LightId) -> $F {
                 <$F as crate::real::Real>::from_f64(self.core.light_pdf(id))
+            }
+
+            /// One light picked for next-event estimation at a shading
+            /// point, with the probability of picking it: lights are
+            /// weighed by what they can give `point` (a light tree over the
+            /// culling hierarchy: bounds from each node's reach, fade and
+            /// direction, then each leaf light's exact `luminance(colour) ·
+            /// A · max(0, N·L)`), so that a pick rarely lands on a light
+            /// that is dark there. `normal` is the shading normal (any
+            /// length); [`ZERO`](glam::$V::ZERO) means a point in a volume
+            /// (no cosine). `u` in `[0, 1]` (outside counts as the nearer
+            /// end); the pick is monotone in `u` within each node of the
+            /// tree, so stratified `u` stay stratified.
+            ///
+            /// `None` for an empty set, a non-finite point, normal or `u`,
+            /// and where no light of the set can reach `point` (the sum
+            /// of every light is then exactly 0, up to the cutoff).
+            /// Otherwise every light of non-zero colour has a positive
+            /// probability, and the probabilities of all lights sum to 1.
+            /// Use [`sample_light`](Self::sample_light) (power alone) to
+            /// start a photon or light path, where there is no point yet.
+            ///
+            /// ```
+            /// use spotlight::{glam::Vec3, LightSet, SpotLight};
+            /// let mut set = LightSet::new();
+            /// for x in [0.0, 20.0, 40.0] {
+            ///     let at = Vec3::new(x, 0.0, 10.0);
+            ///     set.push(SpotLight::new(at, Vec3::new(x, 0.0, 0.0), 10.0, 15.0, 0.0)?, Vec3::ONE)?;
+            /// }
+            /// // Under the second lamp, only the second lamp lights the floor.
+            /// let (point, normal) = (Vec3::new(20.0, 0.0, 0.0), Vec3::Z);
+            /// let (id, p) = set.sample_light_at(point, normal, 0.5).unwrap();
+            /// assert_eq!(id.index(), 1);
+            /// assert!(p > 0.999);
+            /// assert_eq!(p, set.light_pmf_at(point, normal, id));
+            /// // The estimator of the direct light: f / p for the light picked.
+            /// let light = set.get(id).unwrap();
+            /// let f = light.intensity(point) * normal.dot(light.light_direction(point)).max(0.0);
+            /// assert!((f / p - 1.0).abs() < 1e-3);
+            /// # Ok::<(), spotlight::Error>(())
+            /// ```
+            pub fn sample_light_at(&self, point: glam::$V, normal: glam::$V, u: $F) -> Option<(LightId, $F)> {
+                let (id, p) = self.core.sample_light_at(point.to_array(), normal.to_array(), u)?;
+                Some((id, crate::scene::probability::<$F>(p)))
+            }
+
+            /// The probability that [`sample_light_at`](Self::sample_light_at)
+            /// picks `id` at this shading point: the one it returns with
+            /// `id`, for multiple importance sampling (0 for an id the set
+            /// does not have, and wherever `sample_light_at` is `None`).
+            pub fn light_pmf_at(&self, point: glam::$V, normal: glam::$V, id: LightId) -> $F {
+                crate::scene::probability::<$F>(self.core.light_pmf_at(point.to_array(), normal.to_array(), id))
+            }
+
+            /// [`sample_light_at`](Self::sample_light_at) for each shading
+            /// point, with its own `u`, into `out`.
+            ///
+            /// # Errors
+            /// [`Error::LengthMismatch`] unless `normals`, `us` and `out`
+            /// are as long as `points`; `out` is then untouched.
+            pub fn sample_lights_at(
+                &self,
+                points: &[glam::$V],
+                normals: &[glam::$V],
+                us: &[$F],
+                out: &mut [Option<(LightId, $F)>],
+            ) -> Result<(), Error> {
+                crate::error::same_lengths(points.len(), &[("normals", normals.len()), ("us", us.len()), ("out", out.len())])?;
+                self.core.sample_lights_at(points, normals, us, out);
+                Ok(())
+            }
+
+            /// [`sample_lights_at`](Self::sample_lights_at) spread over
+            /// every core (feature `rayon`), with the same results.
+            ///
+            /// # Errors
+            /// As [`sample_lights_at`](Self::sample_lights_at).
+            #[cfg(feature = "rayon")]
+            pub fn par_sample_lights_at(
+                &self,
+                points: &[glam::$V],
+                normals: &[glam::$V],
+                us: &[$F],
+                out: &mut [Option<(LightId, $F)>],
+            ) -> Result<(), Error> {
+                use rayon::prelude::*;
+                crate::error::same_lengths(points.len(), &[("normals", normals.len()), ("us", us.len()), ("out", out.len())])?;
+                const TASK: usize = 1024;
+                points
+                    .par_chunks(TASK)
+                    .zip(normals.par_chunks(TASK))
+                    .zip(us.par_chunks(TASK))
+                    .zip(out.par_chunks_mut(TASK))
+                    .for_each(|(((p, n), u), o)| self.core.sample_lights_at(p, n, u, o));
+                Ok(())
             }
 
             /// The culling `shade_points` does for `points`, alone: how

@@ -13,6 +13,7 @@ use super::bounds::Aabb;
 use super::bvh::{reach_meets_ball, BallTests, Bvh};
 use super::light::SceneLight;
 use super::reach::Reach;
+use super::sampler::{luminance, Sampler, Shading};
 use super::tile::{is_finite, pad_point, Tile, TILE};
 use crate::batch::kernel::MAX_WIDTH;
 use crate::batch::{BatchReal, Kernel};
@@ -84,6 +85,8 @@ pub(crate) struct Core<L: SceneLight> {
     alias: OnceLock<Alias>,
     /// The vector kernel of the tiles' ball tests.
     kernel: Kernel,
+    /// Built on the first many-light sample after a push.
+    sampler: OnceLock<Sampler>,
 }
 
 impl<L: SceneLight> Core<L> {
@@ -104,6 +107,7 @@ impl<L: SceneLight> Core<L> {
             hierarchy: OnceLock::new(),
             alias: OnceLock::new(),
             kernel: Kernel::best(),
+            sampler: OnceLock::new(),
         })
     }
 
@@ -128,6 +132,7 @@ impl<L: SceneLight> Core<L> {
         self.colors.push(color);
         self.hierarchy = OnceLock::new();
         self.alias = OnceLock::new();
+        self.sampler = OnceLock::new();
         Ok(LightId(id))
     }
 
@@ -163,10 +168,7 @@ impl<L: SceneLight> Core<L> {
                 .lights
                 .iter()
                 .zip(&self.colors)
-                .map(|(light, c)| {
-                    let [r, g, b] = c.map(Real::to_f64);
-                    light.power() * (0.2126 * r + 0.7152 * g + 0.0722 * b)
-                })
+                .map(|(light, c)| light.power() * luminance(c.map(Real::to_f64)))
                 .collect();
             Alias::new(&weights)
         })
@@ -183,6 +185,64 @@ impl<L: SceneLight> Core<L> {
         self.alias().pmf(id.index())
     }
 
+    /// The many-light sampler, built now if a push made it stale.
+    fn sampler(&self) -> &Sampler {
+        self.sampler.get_or_init(|| {
+            let h = self.hierarchy();
+            Sampler::build(
+                &h.flatten(),
+                h.order(),
+                &self.lights,
+                &self.colors,
+                &self.reaches,
+            )
+        })
+    }
+
+    /// One light picked at the shading point for `u`, with its
+    /// probability (see `sampler.rs`).
+    pub(crate) fn sample_light_at(
+        &self,
+        point: [L::F; 3],
+        normal: [L::F; 3],
+        u: L::F,
+    ) -> Option<(LightId, f64)> {
+        let u = u.to_f64();
+        if self.lights.is_empty() || !u.is_finite() {
+            return None;
+        }
+        let s = Shading::new(point, normal)?;
+        let (i, p) = self.sampler().sample(&self.lights, &s, u)?;
+        Some((LightId(i), p))
+    }
+
+    /// The probability that [`sample_light_at`](Self::sample_light_at)
+    /// picks `id` at the shading point.
+    pub(crate) fn light_pmf_at(&self, point: [L::F; 3], normal: [L::F; 3], id: LightId) -> f64 {
+        match Shading::new(point, normal) {
+            Some(s) if id.index() < self.lights.len() => {
+                self.sampler().pmf(&self.lights, &s, id.index())
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// [`sample_light_at`](Self::sample_light_at) for each point (lengths
+    /// checked).
+    pub(crate) fn sample_lights_at<P: Xyz<L::F>>(
+        &self,
+        points: &[P],
+        normals: &[P],
+        us: &[L::F],
+        out: &mut [Option<(LightId, L::F)>],
+    ) {
+        for (((p, n), &u), o) in points.iter().zip(normals).zip(us).zip(out) {
+            *o = self
+                .sample_light_at(p.xyz(), n.xyz(), u)
+                .map(|(id, p)| (id, super::probability(p)));
+        }
+    }
+
     /// Bytes held per light, the hierarchy included (built if stale; the
     /// alias table counts once it is built).
     pub(crate) fn memory(&self) -> usize {
@@ -191,6 +251,7 @@ impl<L: SceneLight> Core<L> {
             + self.reaches.capacity() * core::mem::size_of::<Reach>()
             + self.hierarchy().memory()
             + self.alias.get().map_or(0, Alias::memory)
+            + self.sampler.get().map_or(0, Sampler::memory)
     }
 
     /// The lights that may reach the box, sorted by id.

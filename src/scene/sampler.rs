@@ -1,0 +1,573 @@
+//! Many-light sampling at a shading point: one light picked with a
+//! probability that follows what it can give the point, for a path
+//! tracer's next-event estimation.
+//!
+//! The tree is the culling hierarchy's (`bvh.rs`), walked from the root:
+//! at each inner node the sampler weighs its two children by their
+//! *importance* at the point, an upper bound on what the lights below can
+//! give it, and at a leaf (up to four lights) it weighs each light by its
+//! exact contribution there. The probability of a light is the product of
+//! the choices on its path, so `light_pmf_at` retraces that path.
+//!
+//! # The importance of a node
+//!
+//! For a light of luminance `Y`, attenuation `A = P(u) · F(D)` (a profile
+//! in `[0, 1]` and a fade) and direction `L`, the contribution at a point
+//! with unit normal `n` is `Y · A · max(0, n·L)`. Over a node's lights it
+//! is at most `ΣY · F̂(d) · ĉ`, zero where the node's reach (its cone of
+//! cones and range, the culling's bound) cannot hold the point:
+//!
+//! - `d` is the distance from the point to the box of the node's light
+//!   locations, and `F̂` bounds every fade below for distances of at
+//!   least `d`: 1 without fade, `2 / (1 + (d / D0max)^k)` for the classic
+//!   fades (2 within `D0max`; `k` the largest integer not above any fade
+//!   power), `d^(−k)` for the inverse powers (`k` an integer below every
+//!   power for `d >= 1`, above every one under 1, and at most `2^64`, the
+//!   lights' own cap). A cylinder's fade runs along its axis, so its bound
+//!   is the fade's largest value.
+//! - `ĉ` bounds `n·L` over the directions to that ball, `cos(max(0,
+//!   θ_n − θ_b))` with `θ_b` the ball's half angle from the point (1 in a
+//!   volume, normal zero); for cylinder lights, over the directions within
+//!   the node's cone of their axes.
+//!
+//! # Positive where a light gives light
+//!
+//! Every weight is at least `ΣY · 2^-60`, so a walk never ends in a node
+//! whose lights all weigh 0 while another light could give light: every
+//! light of non-zero colour has a positive probability at every point
+//! the root's reach holds, and the bounds put almost all of it where
+//! lights can reach. All of this is in `f64`, whatever the set's type; a
+//! probability that is positive in `f64` stays positive when rounded to
+//! `f32` (the smallest normal `f32` at least).
+
+use std::vec::Vec;
+
+use super::bvh::{reach_meets_ball, Bound, FlatNode};
+use super::light::SceneLight;
+use super::reach::{Reach, Shape};
+use crate::models::fade::{FadeKind, FadeModel};
+use crate::real::Real;
+
+/// The weight every node and light keeps, relative to its luminance.
+const FLOOR: f64 = 8.673617379884035e-19; // 2^-60
+
+/// The inverse-power fade's cap in the kernels.
+const INVERSE_POWER_CAP: f64 = 18446744073709551616.0; // 2^64
+
+/// Rec. 709 luminance, as `sample_light` weighs colours.
+pub(crate) fn luminance(c: [f64; 3]) -> f64 {
+    0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]
+}
+
+/// A light's fade, as the sampler bounds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum FadeBound {
+    None,
+    /// `2 / (1 + (D / d0)^n)`.
+    Classic {
+        d0: f64,
+        n: f64,
+    },
+    /// `D^(−n)`, capped.
+    Inverse {
+        n: f64,
+    },
+}
+
+impl FadeBound {
+    pub(crate) fn of(m: &FadeModel<f64>) -> Self {
+        match m.kind {
+            FadeKind::None => FadeBound::None,
+            FadeKind::Classic => FadeBound::Classic {
+                d0: libm::ldexp(m.d0_significand, -(m.exponent_offset as i32)),
+                n: m.power,
+            },
+            FadeKind::InversePower => FadeBound::Inverse { n: -m.power },
+        }
+    }
+
+    /// The fade's largest value.
+    fn max(self) -> f64 {
+        match self {
+            FadeBound::None => 1.0,
+            FadeBound::Classic { .. } => 2.0,
+            FadeBound::Inverse { .. } => INVERSE_POWER_CAP,
+        }
+    }
+}
+
+/// An upper bound on a node's fades at distances of at least `d`.
+#[derive(Clone, Copy, Debug)]
+struct Envelope {
+    /// The largest value of the fades that the distance does not bound
+    /// (no fade: 1; a cylinder's: its largest); 0 if none.
+    flat: f64,
+    /// The classic fades' largest `D0` (negative if none) and an integer
+    /// not above any of their powers.
+    classic: (f64, i32),
+    /// The inverse powers' integer exponents: not above any (for `d >=
+    /// 1`) and not below any (under 1); `None` if none.
+    inverse: Option<(i32, i32)>,
+}
+
+impl Envelope {
+    fn of(fade: FadeBound, parallel: bool) -> Self {
+        let mut e = Envelope {
+            flat: 0.0,
+            classic: (-1.0, 0),
+            inverse: None,
+        };
+        match fade {
+            _ if parallel => e.flat = fade.max(),
+            FadeBound::None => e.flat = 1.0,
+            // Integer exponents keep the bound to a few multiplications;
+            // capped at 64, past which 2^-64 relative is 0 anyway.
+            FadeBound::Classic { d0, n } => e.classic = (d0, n.floor().min(64.0) as i32),
+            FadeBound::Inverse { n } => {
+                e.inverse = Some((n.floor().min(64.0) as i32, n.ceil().min(1100.0) as i32));
+            }
+        }
+        e
+    }
+
+    fn merge(a: Envelope, b: Envelope) -> Envelope {
+        let classic = if a.classic.0 < 0.0 {
+            b.classic
+        } else if b.classic.0 < 0.0 {
+            a.classic
+        } else {
+            (a.classic.0.max(b.classic.0), a.classic.1.min(b.classic.1))
+        };
+        let inverse = match (a.inverse, b.inverse) {
+            (Some(x), Some(y)) => Some((x.0.min(y.0), x.1.max(y.1))),
+            (x, None) => x,
+            (None, y) => y,
+        };
+        Envelope {
+            flat: a.flat.max(b.flat),
+            classic,
+            inverse,
+        }
+    }
+
+    /// The bound at distances of at least `d`.
+    fn at(&self, d: f64) -> f64 {
+        let mut e = self.flat;
+        let (d0, k) = self.classic;
+        if d0 >= 0.0 {
+            // For every light, d / D0 >= d / D0max, and past 1 a lower
+            // power gives less.
+            e = e.max(if d <= d0 {
+                2.0
+            } else {
+                2.0 / (1.0 + (d / d0).powi(k))
+            });
+        }
+        if let Some((low, high)) = self.inverse {
+            let k = if d >= 1.0 { low } else { high };
+            e = e.max(d.powi(-k).min(INVERSE_POWER_CAP));
+        }
+        e
+    }
+}
+
+/// The kinds of light a node keeps apart, each with its own bounds, so
+/// that a node's point lights (which shine everywhere) do not hide where
+/// its spots shine, nor its floodlights where its street lamps do: spots
+/// by the axis's largest component (six ways), point lights, cylinders.
+const PARTS: usize = 8;
+
+/// The part of the cylinder lights (their light is parallel).
+const PARALLEL: usize = 7;
+
+fn part_of(r: &Reach) -> usize {
+    match r.shape {
+        Shape::Cone { .. } => {
+            let a = r.axis.map(f64::abs);
+            let k = (0..3).max_by(|&i, &j| a[i].total_cmp(&a[j])).unwrap_or(0);
+            2 * k + usize::from(r.axis[k] < 0.0)
+        }
+        Shape::Sphere => 6,
+        Shape::Cylinder { .. } => PARALLEL,
+    }
+}
+
+/// The lights of one kind below a node: their culling bound and what they
+/// give at most.
+#[derive(Clone, Copy, Debug)]
+struct Part {
+    /// The culling bound (the hierarchy's, over these lights alone).
+    bound: Bound,
+    /// The bound as a cone of cones from the centre of its box of light
+    /// locations, and that box's radius, for the ball test.
+    reach: Reach,
+    radius: f64,
+    /// `ΣY` over the lights.
+    luminance: f64,
+    envelope: Envelope,
+}
+
+impl Part {
+    fn new(bound: Bound, luminance: f64, envelope: Envelope) -> Self {
+        let (centre, radius) = bound.apexes.ball();
+        let shape = if bound.half_angle >= core::f64::consts::PI {
+            Shape::Sphere
+        } else {
+            Shape::Cone {
+                half_angle: bound.half_angle,
+                cos: libm::cos(bound.half_angle),
+                sin: libm::sin(bound.half_angle),
+            }
+        };
+        Part {
+            bound,
+            reach: Reach {
+                apex: centre,
+                axis: bound.axis,
+                shape,
+                range: bound.range,
+                slack: 0.0,
+            },
+            radius,
+            luminance,
+            envelope,
+        }
+    }
+
+    fn merge(a: Option<Part>, b: Option<Part>) -> Option<Part> {
+        match (a, b) {
+            (Some(a), Some(b)) => Some(Part::new(
+                Bound::merge(&[a.bound, b.bound]),
+                a.luminance + b.luminance,
+                Envelope::merge(a.envelope, b.envelope),
+            )),
+            (a, None) => a,
+            (None, b) => b,
+        }
+    }
+
+    /// What the part's lights give at `s` at most (see the module docs);
+    /// 0 where its bound cannot reach `s`.
+    fn importance(&self, s: &Shading, parallel: bool) -> f64 {
+        if !reach_meets_ball(&self.reach, s.point, self.radius) {
+            return 0.0;
+        }
+        let distance = self
+            .bound
+            .apexes
+            .relative_to(s.point)
+            .distance2_to_origin()
+            .sqrt();
+        let fade = self.envelope.at(distance);
+        let cosine = match s.normal {
+            None => 1.0,
+            // The light comes from −axis, within the bound's cone.
+            Some(n) if parallel => match self.reach.shape {
+                Shape::Cone { cos, sin, .. } if cos > 0.0 => {
+                    cos_within(-dot(n, self.reach.axis), sin, cos)
+                }
+                _ => 1.0,
+            },
+            // The light comes from the ball round the locations.
+            Some(n) => {
+                let v = [0, 1, 2].map(|i| self.reach.apex[i] - s.point[i]);
+                let dist = dot(v, v).sqrt();
+                if dist <= self.radius {
+                    1.0
+                } else {
+                    let sin_b = self.radius / dist;
+                    let cos_b = (1.0 - sin_b * sin_b).max(0.0).sqrt();
+                    cos_within(dot(n, v) / dist, sin_b, cos_b)
+                }
+            }
+        };
+        self.luminance * fade * cosine
+    }
+}
+
+/// A node of the sampling tree: the culling hierarchy's node, with its
+/// lights' parts.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    parts: [Option<Part>; PARTS],
+    /// `ΣY` over the lights below.
+    luminance: f64,
+    /// An inner node's second child (the first is the next node).
+    right: u32,
+    /// A leaf's lights, `order[first..first + count]`; `count` 0 for an
+    /// inner node.
+    first: u32,
+    count: u32,
+}
+
+/// The sampling tree over a set's lights.
+#[derive(Clone, Debug)]
+pub(crate) struct Sampler {
+    nodes: Vec<Node>,
+    /// Each node's parent (the root's is itself).
+    parent: Vec<u32>,
+    /// Light indices in leaf order, and each light's leaf.
+    order: Vec<u32>,
+    leaf_of: Vec<u32>,
+    /// Each light's luminance.
+    luminance: Vec<f64>,
+}
+
+/// A shading point, in `f64`: its position and unit normal (`None` in a
+/// volume).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Shading {
+    pub(crate) point: [f64; 3],
+    pub(crate) normal: Option<[f64; 3]>,
+}
+
+impl Shading {
+    /// The shading point, or `None` for a non-finite point or normal.
+    pub(crate) fn new<F: Real>(point: [F; 3], normal: [F; 3]) -> Option<Self> {
+        let point = point.map(Real::to_f64);
+        let n = normal.map(Real::to_f64);
+        if !point.iter().chain(&n).all(|c| c.is_finite()) {
+            return None;
+        }
+        let len = dot(n, n).sqrt();
+        let normal = (len > 0.0).then(|| n.map(|c| c / len));
+        // A normal so small that its length underflows counts as none.
+        let normal = normal.filter(|n| n.iter().all(|c| c.is_finite()));
+        Some(Shading { point, normal })
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `cos(max(0, θ − β))` from `cos θ` and `sin β`, `cos β` (`β` in
+/// `[0, π/2]`): the largest cosine to a cone of half angle `β` round a
+/// direction at `θ`.
+fn cos_within(cos_theta: f64, sin_beta: f64, cos_beta: f64) -> f64 {
+    if cos_theta >= cos_beta {
+        return 1.0;
+    }
+    let sin_theta = (1.0 - cos_theta * cos_theta).max(0.0).sqrt();
+    (cos_theta * cos_beta + sin_theta * sin_beta).max(0.0)
+}
+
+impl Sampler {
+    /// The tree over `lights` (colours `colors`, reaches `reaches`), on
+    /// the culling hierarchy's nodes `flat` (pre-order, with skips) and
+    /// leaf order.
+    pub(crate) fn build<L: SceneLight>(
+        flat: &[FlatNode],
+        order: &[u32],
+        lights: &[L],
+        colors: &[[L::F; 3]],
+        reaches: &[Reach],
+    ) -> Self {
+        let luminance: Vec<f64> = colors
+            .iter()
+            .map(|c| luminance(c.map(Real::to_f64)))
+            .collect();
+        let mut nodes: Vec<Node> = flat
+            .iter()
+            .enumerate()
+            .map(|(at, f)| {
+                let (first, count) = f.lights.unwrap_or((0, 0));
+                Node {
+                    parts: [None; PARTS],
+                    luminance: 0.0,
+                    right: if f.lights.is_some() {
+                        0
+                    } else {
+                        flat[at + 1].skip
+                    },
+                    first,
+                    count,
+                }
+            })
+            .collect();
+        let mut parent = std::vec![0u32; nodes.len()];
+        let mut leaf_of = std::vec![0u32; lights.len()];
+        // Children come after their parent: merge from the last node back.
+        for at in (0..nodes.len()).rev() {
+            let node = nodes[at];
+            let mut parts = [None; PARTS];
+            if node.count > 0 {
+                let ids = &order[node.first as usize..(node.first + node.count) as usize];
+                for &i in ids {
+                    let (light, reach) = (&lights[i as usize], &reaches[i as usize]);
+                    leaf_of[i as usize] = at as u32;
+                    let part = Part::new(
+                        Bound::of(reach),
+                        luminance[i as usize],
+                        Envelope::of(light.fade(), light.is_parallel()),
+                    );
+                    let k = part_of(reach);
+                    parts[k] = Part::merge(parts[k], Some(part));
+                }
+            } else {
+                let (a, b) = (at + 1, node.right as usize);
+                parent[a] = at as u32;
+                parent[b] = at as u32;
+                for (k, part) in parts.iter_mut().enumerate() {
+                    *part = Part::merge(nodes[a].parts[k], nodes[b].parts[k]);
+                }
+            }
+            nodes[at].luminance = parts.iter().flatten().map(|p| p.luminance).sum();
+            nodes[at].parts = parts;
+        }
+        Sampler {
+            nodes,
+            parent,
+            order: order.to_vec(),
+            leaf_of,
+            luminance,
+        }
+    }
+
+    pub(crate) fn memory(&self) -> usize {
+        self.nodes.capacity() * core::mem::size_of::<Node>()
+            + (self.parent.capacity() + self.order.capacity() + self.leaf_of.capacity()) * 4
+            + self.luminance.capacity() * 8
+    }
+
+    /// The node's importance at `s`: its parts' (see the module docs),
+    /// with the floor.
+    fn importance(&self, at: u32, s: &Shading) -> f64 {
+        let node = &self.nodes[at as usize];
+        let sum: f64 = node
+            .parts
+            .iter()
+            .enumerate()
+            .filter_map(|(k, p)| p.map(|p| p.importance(s, k == PARALLEL)))
+            .sum();
+        sum.max(node.luminance * FLOOR)
+    }
+
+    /// The weights of a leaf's lights at `s`: each one's exact
+    /// contribution, with the floor.
+    fn leaf_weights<L: SceneLight>(&self, at: u32, lights: &[L], s: &Shading) -> ([f64; 4], usize) {
+        let node = &self.nodes[at as usize];
+        let ids = &self.order[node.first as usize..(node.first + node.count) as usize];
+        let mut w = [0.0; 4];
+        let p = s.point.map(L::F::from_f64);
+        for (w, &i) in w.iter_mut().zip(ids) {
+            let y = self.luminance[i as usize];
+            let (a, l) = lights[i as usize].at(p);
+            let cosine = s
+                .normal
+                .map_or(1.0, |n| dot(n, l.map(Real::to_f64)).max(0.0));
+            *w = y * a.to_f64() * cosine + y * FLOOR;
+        }
+        if !positive(w.iter().sum()) {
+            // As in `split`: the floors underflowed.
+            for (w, &i) in w.iter_mut().zip(ids) {
+                *w = self.luminance[i as usize];
+            }
+        }
+        (w, ids.len())
+    }
+
+    /// Whether any light can reach `s` at all (the root's bounds).
+    fn reaches(&self, s: &Shading) -> bool {
+        self.nodes.first().is_some_and(|root| {
+            root.luminance > 0.0
+                && root
+                    .parts
+                    .iter()
+                    .flatten()
+                    .any(|p| reach_meets_ball(&p.reach, s.point, p.radius))
+        })
+    }
+
+    /// The two children of inner node `at` and the probability of each.
+    fn split(&self, at: u32, s: &Shading) -> [(u32, f64); 2] {
+        let (a, b) = (at + 1, self.nodes[at as usize].right);
+        let (mut ia, mut ib) = (self.importance(a, s), self.importance(b, s));
+        if !positive(ia + ib) {
+            // Both floors underflowed (luminances below 2^-960): by
+            // luminance, which is positive on a path a walk can take.
+            (ia, ib) = (
+                self.nodes[a as usize].luminance,
+                self.nodes[b as usize].luminance,
+            );
+        }
+        let total = ia + ib;
+        [(a, ia / total), (b, ib / total)]
+    }
+
+    /// One light for `u` in `[0, 1]` and its probability.
+    pub(crate) fn sample<L: SceneLight>(
+        &self,
+        lights: &[L],
+        s: &Shading,
+        u: f64,
+    ) -> Option<(u32, f64)> {
+        if !self.reaches(s) {
+            return None;
+        }
+        // The largest f64 below 1: `u` stays in [0, 1) as it is rescaled.
+        const BELOW_ONE: f64 = 1.0 - f64::EPSILON / 2.0;
+        let mut u = u.clamp(0.0, BELOW_ONE);
+        let (mut at, mut prob) = (0u32, 1.0);
+        while self.nodes[at as usize].count == 0 {
+            let [(a, pa), (b, pb)] = self.split(at, s);
+            if u < pa {
+                (at, prob, u) = (a, prob * pa, u / pa);
+            } else {
+                (at, prob, u) = (b, prob * pb, (u - pa) / pb);
+            }
+            u = u.clamp(0.0, BELOW_ONE);
+        }
+        let (w, n) = self.leaf_weights(at, lights, s);
+        let total: f64 = w[..n].iter().sum();
+        let target = u * total;
+        let mut sum = 0.0;
+        let mut pick = n - 1;
+        for (j, &wj) in w[..n].iter().enumerate() {
+            sum += wj;
+            if target < sum {
+                pick = j;
+                break;
+            }
+        }
+        let first = self.nodes[at as usize].first as usize;
+        Some((self.order[first + pick], prob * (w[pick] / total)))
+    }
+
+    /// The probability that [`sample`](Self::sample) picks light `id` at
+    /// `s`: the same products, along the light's path.
+    pub(crate) fn pmf<L: SceneLight>(&self, lights: &[L], s: &Shading, id: usize) -> f64 {
+        if id >= self.leaf_of.len() || !self.reaches(s) {
+            return 0.0;
+        }
+        let leaf = self.leaf_of[id];
+        let mut path = [0u32; 128];
+        let mut depth = 0;
+        let mut at = leaf;
+        while at != 0 {
+            path[depth] = at;
+            depth += 1;
+            at = self.parent[at as usize];
+        }
+        let mut prob = 1.0;
+        let mut at = 0;
+        for &child in path[..depth].iter().rev() {
+            let [(a, pa), (_, pb)] = self.split(at, s);
+            prob *= if child == a { pa } else { pb };
+            at = child;
+        }
+        let (w, n) = self.leaf_weights(leaf, lights, s);
+        let total: f64 = w[..n].iter().sum();
+        let first = self.nodes[leaf as usize].first as usize;
+        let j = self.order[first..first + n]
+            .iter()
+            .position(|&i| i as usize == id)
+            .expect("a light is in its leaf");
+        prob * (w[j] / total)
+    }
+}
+
+/// Whether `x` is above zero: false for zero and for NaN alike.
+fn positive(x: f64) -> bool {
+    x > 0.0
+}
