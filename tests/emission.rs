@@ -2253,3 +2253,218 @@ fn batch_equals_scalar_bit_for_bit() {
     }
     failures.check("sample_emission_batch");
 }
+
+// ---------------------------------------------------------------------------
+// Issue 19: the extremes of each type.
+
+/// The sample coordinates the extremes are tried at: on `[0, 1]²`, its
+/// corners, and off it (negative, past 1, infinite, NaN).
+const EXTREME_US: [[f64; 2]; 9] = [
+    [0.0, 0.0],
+    [1.0, 1.0],
+    [0.5, 0.5],
+    [1e-30, 0.3],
+    [0.999_999, 0.9],
+    [-1.0, 2.0],
+    [f64::NAN, 0.5],
+    [f64::INFINITY, f64::NEG_INFINITY],
+    [0.25, f64::NAN],
+];
+
+/// Every emission method of `light` finite at [`EXTREME_US`], with the
+/// power below `bound` (the attenuation is at most 1, so the power is at
+/// most the lit cone's solid angle or the lit disc's area). Where the
+/// bound is below the type's smallest normal number the light must emit
+/// nothing (power, densities and weights 0); where `saturated`, the power
+/// and weights must be the type's largest value.
+fn check_extreme<L: Emitter>(
+    name: &str,
+    light: &L,
+    bound: f64,
+    smallest: f64,
+    saturated: Option<f64>,
+) -> Vec<String> {
+    let mut bad = Vec::new();
+    let power = light.power64();
+    if !(power.is_finite() && power >= 0.0 && power <= bound * (1.0 + 1e-6)) {
+        bad.push(format!(
+            "{name}: power {power:e} not finite in [0, {bound:e}]"
+        ));
+    }
+    let dark = bound < smallest;
+    if dark && power != 0.0 {
+        bad.push(format!(
+            "{name}: bound {bound:e} below the type's range, power {power:e}"
+        ));
+    }
+    if let Some(max) = saturated {
+        if power != max {
+            bad.push(format!("{name}: power {power:e}, not saturated at {max:e}"));
+        }
+    }
+    for u in EXTREME_US {
+        let ray = light.sample(u);
+        let len = norm(ray.direction);
+        let density = light.pdf_of(&ray);
+        let ok = ray.is_finite()
+            && ray.pdf >= 0.0
+            && (len - 1.0).abs() <= 4.0 * L::EPS
+            && density.is_finite()
+            && density >= 0.0
+            && ray.weight == if ray.pdf > 0.0 || !dark { power } else { 0.0 }
+            && (!dark || (ray.pdf == 0.0 && density == 0.0));
+        if !ok {
+            bad.push(format!(
+                "{name}: u = {u:?}: {ray:?}, density there {density:e}"
+            ));
+        }
+    }
+    bad
+}
+
+/// A spot cone's solid angle, `2π (1 − cos F) = 4π sin²(F/2)`, in versine
+/// form (the whole sphere from 180° on).
+fn cone_solid_angle(falloff_degrees: f64) -> f64 {
+    let s = (0.5 * falloff_degrees.min(180.0).to_radians()).sin();
+    2.0 * TAU * s * s
+}
+
+#[test]
+fn extreme_parameters_give_finite_emission() {
+    let (z32, z64) = (Vec3::ZERO, DVec3::ZERO);
+    let (s32, s64) = (f64::from(f32::MIN_POSITIVE), f64::MIN_POSITIVE);
+    let disc = |f: f64| PI * f * f;
+    let mut bad = Vec::new();
+    // The issue's cases, each as it was reported.
+    let l = DCylinderLight::new(z64, DVec3::Z, 0.0, 0.545, 1e300).unwrap();
+    bad.extend(check_extreme(
+        "f64 cylinder F 0.545 t 1e300",
+        &l,
+        disc(0.545),
+        s64,
+        None,
+    ));
+    let l = SpotLight::new(z32, Vec3::Z, 0.0, 1e-40, 19.0).unwrap();
+    bad.extend(check_extreme(
+        "f32 spot F 1e-40 t 19",
+        &l,
+        cone_solid_angle(1e-40),
+        s32,
+        None,
+    ));
+    let l = CylinderLight::new(z32, Vec3::Z, 0.0, 1.05e7, 3.4e38).unwrap();
+    bad.extend(check_extreme(
+        "f32 cylinder F 1.05e7 t 3.4e38",
+        &l,
+        disc(1.05e7),
+        s32,
+        None,
+    ));
+    // With radius > falloff the light is lit out to the radius (as
+    // POV-Ray renders it), here the whole sphere.
+    let l = SpotLight::new(z32, Vec3::Z, f32::MAX, f32::MIN_POSITIVE, 0.0).unwrap();
+    let bound = cone_solid_angle(f64::from(f32::MAX));
+    bad.extend(check_extreme(
+        "f32 spot R MAX F MIN_POSITIVE",
+        &l,
+        bound,
+        s32,
+        None,
+    ));
+    // Falloff² alone is far past the type's range: any share of the disc
+    // (radius 0: the smoothstep band over the whole disc) saturates.
+    let l = CylinderLight::new(z32, Vec3::Z, 0.0, 1e38, 0.0).unwrap();
+    let max32 = f64::from(f32::MAX);
+    bad.extend(check_extreme(
+        "f32 cylinder F 1e38",
+        &l,
+        f64::MAX,
+        s32,
+        Some(max32),
+    ));
+    let l = DCylinderLight::new(z64, DVec3::Z, 0.0, f64::MAX / 4.0, 0.0).unwrap();
+    bad.extend(check_extreme(
+        "f64 cylinder F MAX/4",
+        &l,
+        f64::INFINITY,
+        s64,
+        Some(f64::MAX),
+    ));
+    let l = CylinderLight::new(z32, Vec3::Z, 0.0, 1e-30, 0.0).unwrap();
+    bad.extend(check_extreme(
+        "f32 cylinder F 1e-30",
+        &l,
+        disc(1e-30),
+        s32,
+        None,
+    ));
+    if l.emission_pdf_at(z32) != 0.0 {
+        bad.push(format!(
+            "f32 cylinder F 1e-30: pdf at the location {:e}",
+            l.emission_pdf_at(z32)
+        ));
+    }
+    // Huge tightness on every type and width, inner cones of every size.
+    for t in [1e10, 1e30, 3.4e38] {
+        for (r, f) in [(0.0, 30.0), (10.0, 30.0), (30.0, 30.0), (89.0, 90.0)] {
+            let name = format!("spot R {r} F {f} t {t:e}");
+            let l = SpotLight::new(z32, Vec3::Z, r as f32, f as f32, t as f32).unwrap();
+            bad.extend(check_extreme(
+                &format!("f32 {name}"),
+                &l,
+                cone_solid_angle(f),
+                s32,
+                None,
+            ));
+            let l = DSpotLight::new(z64, DVec3::Z, r, f, t).unwrap();
+            bad.extend(check_extreme(
+                &format!("f64 {name}"),
+                &l,
+                cone_solid_angle(f),
+                s64,
+                None,
+            ));
+            let name = format!("cylinder R {r} F {f} t {t:e}");
+            let l = CylinderLight::new(z32, Vec3::Z, r as f32, f as f32, t as f32).unwrap();
+            bad.extend(check_extreme(
+                &format!("f32 {name}"),
+                &l,
+                disc(f),
+                s32,
+                None,
+            ));
+            let l = DCylinderLight::new(z64, DVec3::Z, r, f, t).unwrap();
+            bad.extend(check_extreme(
+                &format!("f64 {name}"),
+                &l,
+                disc(f),
+                s64,
+                None,
+            ));
+        }
+    }
+    for t in [1e100, 1e300, f64::MAX] {
+        let l = DSpotLight::new(z64, DVec3::Z, 5.0, 40.0, t).unwrap();
+        bad.extend(check_extreme(
+            &format!("f64 spot t {t:e}"),
+            &l,
+            cone_solid_angle(40.0),
+            s64,
+            None,
+        ));
+        let l = DCylinderLight::new(z64, DVec3::Z, 0.5, 2.0, t).unwrap();
+        bad.extend(check_extreme(
+            &format!("f64 cylinder t {t:e}"),
+            &l,
+            disc(2.0),
+            s64,
+            None,
+        ));
+    }
+    assert!(
+        bad.is_empty(),
+        "{} failures:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}

@@ -1691,3 +1691,81 @@ fn sample_light_is_proportional_to_power_times_luminance() {
     let empty = LightSet::new();
     assert_eq!(empty.sample_light(0.5).1, 0.0);
 }
+
+/// Issue 19: with one light's power × luminance 2^150 or more times the
+/// other's, the other's probability rounds to 0 in `f32`; `sample_light`
+/// must then never return it (it returned light 0 with probability 0 at
+/// `u = 0`, and a renderer dividing by that got +inf). A light whose
+/// probability is representable, however small, keeps it and is drawn.
+#[test]
+fn sample_light_never_returns_a_probability_of_zero_while_another_light_has_more() {
+    use spotlight::{PointLight, SpotLight};
+    // Two point lights (power 4π each) of grey colours 2^dim and
+    // 2^bright: the dim one's probability is 1 / (1 + 2^(bright − dim)).
+    let pair = |dim: i32, bright: i32| {
+        let mut set = LightSet::new();
+        let [d, b] = [dim, bright].map(|e| {
+            let light = PointLight::new(Vec3::splat(e as f32)).unwrap();
+            set.push(light, Vec3::splat(2f32.powi(e))).unwrap()
+        });
+        (set, d, b)
+    };
+    // 2^-127: far from f32's smallest subnormal (2^-149), so it is kept.
+    let (set, dim, bright) = pair(0, 127);
+    let p_dim = set.light_pdf(dim);
+    assert_eq!(f64::from(p_dim), 1.0 / (1.0 + 2f64.powi(127)) as f32 as f64);
+    assert!(p_dim > 0.0);
+    assert_eq!(set.sample_light(0.0), (dim, p_dim));
+    // Past the f32 colour range: the same ratio from a small power (a
+    // 1e-6° cone, power 2π·vF/2 = 4.78e-16 sr) and a colour of 1e30.
+    let mut set = LightSet::new();
+    let narrow = SpotLight::new(Vec3::ZERO, Vec3::Z, 0.0, 1e-6, 0.0).unwrap();
+    let dim_spot = set.push(narrow, Vec3::splat(1e-30)).unwrap();
+    let point = set
+        .push(PointLight::new(Vec3::X).unwrap(), Vec3::splat(1e30))
+        .unwrap();
+    // The dim light's exact share, about 3.8e-77: below 2^-150.
+    let v_f = 2.0 * (0.5 * 1e-6f64.to_radians()).sin().powi(2);
+    let share = (TAU * v_f / 2.0 * 1e-30) / (4.0 * PI * 1e30);
+    assert!(share < 2f64.powi(-150), "{share:e}");
+    for (set, dim, bright) in [(set, dim_spot, point), pair(-60, 100)] {
+        assert_eq!(set.light_pdf(dim), 0.0);
+        assert_eq!(set.light_pdf(bright), 1.0);
+        for i in 0..=1000 {
+            let u = i as f32 / 1000.0;
+            assert_eq!(set.sample_light(u), (bright, 1.0), "u = {u}");
+        }
+    }
+}
+
+/// Issue 19: the weights are power × luminance, which overflows `f64` for
+/// colours near `f64::MAX` (and underflows for tiny ones): the shares are
+/// computed from the ratios, so two point lights of colours `MAX` and
+/// `MAX/2` get 2/3 and 1/3, and colours `2^-1074` and `2^-1073` 1/3 and
+/// 2/3.
+#[test]
+fn light_shares_survive_weights_beyond_f64() {
+    use spotlight::glam::DVec3;
+    use spotlight::DPointLight;
+    for (a, b) in [
+        (f64::MAX, f64::MAX / 2.0),
+        (2f64.powi(-1073), 2f64.powi(-1074)),
+    ] {
+        let mut set = DLightSet::new();
+        let first = set
+            .push(DPointLight::new(DVec3::ZERO).unwrap(), DVec3::splat(a))
+            .unwrap();
+        let second = set
+            .push(DPointLight::new(DVec3::X).unwrap(), DVec3::splat(b))
+            .unwrap();
+        for (id, want) in [(first, 2.0 / 3.0), (second, 1.0 / 3.0)] {
+            let p = set.light_pdf(id);
+            assert!(
+                (p - want).abs() <= 1e-15,
+                "colours {a:e}, {b:e}: {p} vs {want}"
+            );
+        }
+        let (id, p) = set.sample_light(0.5);
+        assert!(p > 0.0 && p == set.light_pdf(id));
+    }
+}

@@ -68,15 +68,17 @@ impl CylinderEmission {
             light.b_m = pow_ln(math::log1p(-r0), m);
             light.p_in = light.inner_below(r0);
             light.tail_r0 = light.tail(r0);
-            light.p_band = light.b_m * light.b_form(1.0) / ((t + 3.0) * (t + 4.0) * (t + 5.0));
+            light.p_band = light.b_m * light.band_form(1.0);
         }
         light.p_c = light.p_in + light.p_band;
         light
     }
 
-    /// `∫ A dA` over the cross-section, in scene units squared.
+    /// `∫ A dA` over the cross-section, in scene units squared: +inf only
+    /// where the integral itself is beyond `f64` (`falloff²` alone may be,
+    /// when the tightness makes the mass per unit area small).
     pub(crate) fn power(&self) -> f64 {
-        core::f64::consts::TAU * self.falloff * self.falloff * self.p_c
+        core::f64::consts::TAU * (self.falloff * (self.falloff * self.p_c))
     }
 
     pub(crate) fn falloff(&self) -> f64 {
@@ -94,16 +96,6 @@ impl CylinderEmission {
         }
         let p = (1.0 - x) / (1.0 - self.r0);
         tilt * (p * p * (3.0 - 2.0 * p))
-    }
-
-    /// The density per unit area at `x = ρ / falloff`.
-    pub(crate) fn pdf(&self, x: f64) -> f64 {
-        let power = self.power();
-        if power > 0.0 {
-            self.profile(x) / power
-        } else {
-            0.0
-        }
     }
 
     /// `x = ρ / falloff` for the first sample dimension `u` (in
@@ -261,7 +253,7 @@ impl CylinderEmission {
         } else {
             pow_ln(math::log(eta), t + 3.0)
         };
-        self.b_m * power * self.b_form(eta) / ((t + 3.0) * (t + 4.0) * (t + 5.0))
+        self.b_m * power * self.band_form(eta)
     }
 
     /// The inner disc's mass on `[0, x]`.
@@ -305,14 +297,22 @@ impl CylinderEmission {
         }
     }
 
-    /// `B(η)` of the module documentation.
-    fn b_form(&self, eta: f64) -> f64 {
+    /// `B(η) / ((t + 3)(t + 4)(t + 5))`, `B` of the module documentation,
+    /// with the divisions taken term by term: `B` grows like `t²` and the
+    /// product like `t³`, so that each alone overflows for a tightness far
+    /// below `f64::MAX` (`B` by 1.3e154, the product by 5.6e102), where
+    /// the quotient is still below 1. In that form
+    /// `[(t + 9)/((t + 3)(t + 4)) + ζ(1 + 5/(t + 4)) + 2ζ² + r₀η(3 − 2η + 3/(t + 4))] / (t + 5)`,
+    /// every term positive.
+    fn band_form(&self, eta: f64) -> f64 {
         let t = self.tightness;
         let zeta = 1.0 - eta;
-        (t + 9.0)
-            + zeta * (t + 3.0) * (t + 9.0)
-            + 2.0 * zeta * zeta * (t + 3.0) * (t + 4.0)
-            + self.r0 * eta * (t + 3.0) * (3.0 * (t + 5.0) - 2.0 * eta * (t + 4.0))
+        let over = 1.0 / (t + 4.0);
+        ((t + 9.0) / (t + 3.0) * over
+            + zeta * (1.0 + 5.0 * over)
+            + 2.0 * zeta * zeta
+            + self.r0 * eta * (3.0 - 2.0 * eta + 3.0 * over))
+            / (t + 5.0)
     }
 
     /// The band at `η` (from the rim): mass between the rim and `η` is

@@ -1,14 +1,21 @@
 //! The emission methods of every light type, generated once for both
 //! float widths.
 
-use super::{direction_at, disc_point, offset_squares, unit, DEmission, Emission, FOUR_PI};
+use super::{direction_at, disc_point, offset_squares, unit, DEmission, Emission, Power, FOUR_PI};
 use crate::error::{same_lengths, Error};
 use crate::real::Real;
 use crate::{CylinderLight, DCylinderLight, DPointLight, DSpotLight, PointLight, SpotLight};
 
-/// The batch method every light type shares.
+/// The batch method every light type shares, and the light's power in its
+/// float type.
 macro_rules! shared_methods {
     ($F:ident, $Emission:ident) => {
+        /// The integral of the attenuation as this float type reports it
+        /// (see [`Power`]).
+        fn power_in_type(&self, exact: f64) -> Power {
+            Power::in_type(exact, f64::from($F::MIN_POSITIVE), f64::from($F::MAX))
+        }
+
         /// [`sample_emission`](Self::sample_emission) for each pair of
         /// sample coordinates, written to `out`.
         ///
@@ -28,19 +35,21 @@ macro_rules! shared_methods {
     };
 }
 
-/// A ray record from `f64` parts, rounded once to the light's type.
+/// A ray record from `f64` parts, rounded once to the light's type. The
+/// weight, `profile / pdf`, is the power itself (exact importance
+/// sampling), and is taken as that. A light that emits nothing (radius and
+/// falloff 0, or a power below the type's range) gives rays of density and
+/// weight 0, not a point mass. An origin beyond the type's range (a
+/// cylinder's disc reaching past it) saturates at its largest value.
 macro_rules! record {
     ($Emission:ident, $F:ident, $V:ident, $origin:expr, $direction:expr, $profile:expr, $power:expr) => {{
-        let (profile, power): (f64, f64) = ($profile, $power);
-        // A light that lights only its axis (radius and falloff 0) emits
-        // nothing: rays of density and weight 0, not a point mass.
-        let pdf = if power > 0.0 { profile / power } else { 0.0 };
-        let weight = if pdf > 0.0 { profile / pdf } else { power };
+        let (profile, power): (f64, Power) = ($profile, $power);
+        let saturated = |c: f64| <$F as Real>::from_f64(c).clamp(-$F::MAX, $F::MAX);
         $Emission {
-            origin: glam::$V::from_array($origin.map(<$F as Real>::from_f64)),
+            origin: glam::$V::from_array($origin.map(saturated)),
             direction: glam::$V::from_array($direction.map(<$F as Real>::from_f64)),
-            pdf: <$F as Real>::from_f64(pdf),
-            weight: <$F as Real>::from_f64(weight),
+            pdf: <$F as Real>::from_f64(power.density(profile)),
+            weight: <$F as Real>::from_f64(power.reported()),
         }
     }};
 }
@@ -56,6 +65,12 @@ macro_rules! spot_methods {
             /// (rounded once to `f32` here), against 50-digit quadrature;
             /// precomputed when the light is built.
             ///
+            /// A cone so narrow that this is below the type's smallest
+            /// normal number (`f32::MIN_POSITIVE`, `f64::MIN_POSITIVE`)
+            /// emits nothing: `power()` is 0, and so are every density and
+            /// every ray's weight, as for radius and falloff 0 (its
+            /// densities would overflow the type).
+            ///
             /// ```
             /// use spotlight::{glam::Vec3, SpotLight};
             /// // Tightness 0: 2π (vR + (vF − vR)/2), as pbrt-v4 has it.
@@ -66,7 +81,8 @@ macro_rules! spot_methods {
             /// # Ok::<(), spotlight::Error>(())
             /// ```
             pub fn power(&self) -> $F {
-                <$F as Real>::from_f64(self.emission().power())
+                let power = self.power_in_type(self.emission().power());
+                <$F as Real>::from_f64(power.reported())
             }
 
             /// A direction from the light distributed exactly as it emits:
@@ -107,7 +123,7 @@ macro_rules! spot_methods {
                     model.location,
                     direction,
                     drawn.profile,
-                    e.power()
+                    self.power_in_type(e.power())
                 )
             }
 
@@ -115,15 +131,18 @@ macro_rules! spot_methods {
             /// [`sample_emission`](Self::sample_emission) draws
             /// `direction` (any length; it is normalised): the attenuation
             /// in that direction over [`power`](Self::power). 0 outside
-            /// the lit cone and for a zero or non-finite vector.
+            /// the lit cone, for a zero or non-finite vector, and for a
+            /// light that emits nothing (see [`power`](Self::power)).
             pub fn emission_pdf(&self, direction: glam::$V) -> $F {
                 let model = self.exact_model();
+                let e = self.emission();
                 let d = direction.to_array().map(<$F as Real>::to_f64);
                 let pdf = match offset_squares([0.0; 3], d, model.axis) {
                     Some(((len2, k, cross2), _)) if k > 0.0 => {
                         // v = 1 − k/|d| = |d × n|² / (|d|(|d| + k)).
                         let len = libm::sqrt(len2);
-                        self.emission().pdf(cross2 / (len * (len + k)))
+                        let profile = e.profile(cross2 / (len * (len + k)));
+                        self.power_in_type(e.power()).density(profile)
                     }
                     _ => 0.0,
                 };
@@ -144,6 +163,15 @@ macro_rules! cylinder_methods {
             /// distance fade. Relative error below `2^-48` in `f64`
             /// (rounded once to `f32` here), against 50-digit quadrature.
             ///
+            /// At the type's extremes (`docs/emission.md`, "Extremes"):
+            /// below its smallest normal number (a falloff near 0, or a
+            /// huge tightness) the light emits nothing: `power()` is 0, and
+            /// so are every density and every ray's weight. Above its
+            /// largest finite value (a falloff beyond about `1e19` in
+            /// `f32`, `7e153` in `f64`, more with tightness) `power()` and
+            /// the weights saturate at that value, and the densities are
+            /// those of the true power.
+            ///
             /// ```
             /// use spotlight::{glam::Vec3, CylinderLight};
             /// // No band, no tightness: the disc of the falloff, π·2².
@@ -152,7 +180,8 @@ macro_rules! cylinder_methods {
             /// # Ok::<(), spotlight::Error>(())
             /// ```
             pub fn power(&self) -> $F {
-                <$F as Real>::from_f64(self.emission().power())
+                let power = self.power_in_type(self.emission().power());
+                <$F as Real>::from_f64(power.reported())
             }
 
             /// A ray distributed exactly as the light emits: its `origin`
@@ -188,7 +217,7 @@ macro_rules! cylinder_methods {
                     origin,
                     model.axis,
                     e.profile(x),
-                    e.power()
+                    self.power_in_type(e.power())
                 )
             }
 
@@ -197,23 +226,25 @@ macro_rules! cylinder_methods {
             /// the attenuation at its distance from the axis over
             /// [`power`](Self::power). A point off the disc counts as its
             /// projection along the axis onto it (the beam is parallel);
-            /// 0 from the falloff on and for a non-finite point.
+            /// 0 from the falloff on, for a non-finite point, and for a
+            /// light that emits nothing (see [`power`](Self::power)).
             pub fn emission_pdf_at(&self, origin: glam::$V) -> $F {
                 let model = self.exact_model();
                 let o = origin.to_array().map(<$F as Real>::to_f64);
                 let e = self.emission();
-                let pdf = if !o.iter().all(|c| c.is_finite()) {
+                let profile = if !o.iter().all(|c| c.is_finite()) {
                     0.0
                 } else {
                     match offset_squares(model.location, o, model.axis) {
                         // ρ = |d × n| of the unscaled offset.
                         Some(((_, _, cross2), shift)) => {
-                            e.pdf(libm::scalbn(libm::sqrt(cross2), shift) / e.falloff())
+                            e.profile(libm::scalbn(libm::sqrt(cross2), shift) / e.falloff())
                         }
                         // The location itself.
-                        None => e.pdf(0.0),
+                        None => e.profile(0.0),
                     }
                 };
+                let pdf = self.power_in_type(e.power()).density(profile);
                 <$F as Real>::from_f64(pdf)
             }
 
@@ -247,7 +278,7 @@ macro_rules! point_methods {
                     self.exact_model().location,
                     direction,
                     1.0,
-                    FOUR_PI
+                    self.power_in_type(FOUR_PI)
                 )
             }
 

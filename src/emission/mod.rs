@@ -30,21 +30,26 @@ macro_rules! emission_record {
         pub struct $Emission {
             /// Where the ray starts: the light's location for spot and
             /// point lights, a point on the disc through the location
-            /// (perpendicular to the axis) for a cylinder light.
+            /// (perpendicular to the axis) for a cylinder light (its
+            /// coordinates saturate at the type's largest value where the
+            /// disc reaches past it).
             pub origin: glam::$V,
             /// The ray's unit direction: from the location for spot and
             /// point lights, the axis for a cylinder light.
             pub direction: glam::$V,
             /// The density the ray was drawn with: per steradian of
             /// `direction` for spot and point lights, per unit area of
-            /// `origin` (scene units²) for a cylinder light.
+            /// `origin` (scene units²) for a cylinder light. Always finite;
+            /// 0 for a light that emits nothing (a power below the type's
+            /// smallest normal number, see `power()`).
             pub pdf: $F,
             /// The light's attenuation along the ray, divided by `pdf`:
             /// the ray's weight in a photon map or a light path, without
             /// the light's colour or distance fade. Sampling is exact
             /// importance sampling, so this is the light's `power()` for
             /// every ray (also where the attenuation and `pdf` underflow
-            /// to 0, in the last `2^-53` of the sample's range).
+            /// to 0, in the last `2^-53` of the sample's range, and 0 for
+            /// a light that emits nothing).
             pub weight: $F,
         }
     };
@@ -106,6 +111,58 @@ pub(crate) fn unit(u: f64) -> f64 {
 
 /// `4π`: a point light's power, in steradians.
 pub(crate) const FOUR_PI: f64 = 2.0 * core::f64::consts::TAU;
+
+/// What a light of one float type makes of the integral of its
+/// attenuation (`docs/emission.md`, "Extremes"), so that every emission
+/// method returns finite values in that type:
+///
+/// - below the type's smallest normal number the light emits nothing:
+///   `power()` 0, every density 0, every ray's weight 0 (as for radius
+///   and falloff 0). Its densities would otherwise be `profile / power`
+///   with a profile up to 1, past the type's largest value.
+/// - above the type's largest finite value (a cylinder light of huge
+///   falloff) `power()` and the weights saturate at that value, and the
+///   densities are those of the true power (tiny, or 0 where they
+///   underflow).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Power {
+    /// What `power()` and the weights report.
+    reported: f64,
+    /// What the densities divide the profile by: the integral (+inf where
+    /// it overflows `f64`), or +inf for a light that emits nothing.
+    divisor: f64,
+}
+
+impl Power {
+    /// `exact`, the integral in `f64`, for a float type whose smallest
+    /// normal and largest finite values are `smallest` and `largest`.
+    pub(crate) fn in_type(exact: f64, smallest: f64, largest: f64) -> Self {
+        // A NaN integral is a bug (the fuzz targets look for it); a build
+        // without debug assertions gives such a light no emission.
+        debug_assert!(!exact.is_nan(), "the emission's integral is NaN");
+        if exact >= smallest {
+            Power {
+                reported: exact.min(largest),
+                divisor: exact,
+            }
+        } else {
+            Power {
+                reported: 0.0,
+                divisor: f64::INFINITY,
+            }
+        }
+    }
+
+    /// `power()`, and every ray's weight.
+    pub(crate) fn reported(self) -> f64 {
+        self.reported
+    }
+
+    /// The density where the attenuation is `profile` (at most 1).
+    pub(crate) fn density(self, profile: f64) -> f64 {
+        profile / self.divisor
+    }
+}
 
 /// `(|d|², d·n, |d × n|²)` of the offset `to − from`, scaled by a power of
 /// two (the robust paths' [`scaled_offset`], which also survives offsets

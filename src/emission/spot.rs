@@ -185,16 +185,6 @@ impl SpotEmission {
         pow_ln(math::log1p(-v), t) * (p * p * (1.0 + 2.0 * q))
     }
 
-    /// The density over solid angle at versine `v`.
-    pub(crate) fn pdf(&self, v: f64) -> f64 {
-        let power = self.power();
-        if power > 0.0 {
-            self.profile(v) / power
-        } else {
-            0.0
-        }
-    }
-
     /// The direction for the first sample dimension `u` (in `[0, 1]`):
     /// its versine, monotone in `u`, the profile there, and the root
     /// finder's iterations (0 in closed form).

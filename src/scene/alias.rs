@@ -21,16 +21,32 @@ pub(crate) struct Alias {
 }
 
 impl Alias {
-    /// The table for `weights` (finite, not negative). If they are all 0,
-    /// every light gets the same probability.
-    pub(crate) fn new(weights: &[f64]) -> Self {
+    /// The table for `weights` (finite, not negative, their sum finite).
+    /// A light whose probability `representable` rejects (one that
+    /// rounds to 0 in the caller's float type) gets none, as if its weight
+    /// were 0. If they are all 0, every light gets the same probability.
+    pub(crate) fn new(weights: &[f64], representable: impl Fn(f64) -> bool) -> Self {
         let n = weights.len();
-        let total: f64 = weights.iter().sum();
-        let pmf: Vec<f64> = if total > 0.0 {
-            weights.iter().map(|w| w / total).collect()
-        } else {
-            vec![1.0 / n as f64; n]
+        let share = |weights: &[f64]| -> Vec<f64> {
+            let total: f64 = weights.iter().sum();
+            weights
+                .iter()
+                .map(|w| if total > 0.0 { w / total } else { 0.0 })
+                .collect()
         };
+        let mut pmf = share(weights);
+        if pmf.iter().any(|&p| p > 0.0 && !representable(p)) {
+            // Dropping them only raises the others' shares.
+            let kept: Vec<f64> = weights
+                .iter()
+                .zip(&pmf)
+                .map(|(&w, &p)| if representable(p) { w } else { 0.0 })
+                .collect();
+            pmf = share(&kept);
+        }
+        if !pmf.iter().any(|&p| p > 0.0) {
+            pmf = vec![1.0 / n as f64; n];
+        }
         // Scaled so that the mean is 1.
         let mut scaled: Vec<f64> = pmf.iter().map(|p| p * n as f64).collect();
         let mut keep = vec![1.0; n];
@@ -48,9 +64,19 @@ impl Alias {
                 small.push(l);
             }
         }
-        // Whatever is left is 1 up to rounding: keep those slots whole.
+        // Whatever is left is 1 up to rounding: keep those slots whole, but
+        // never a light of probability 0 (send its slot to the likeliest).
+        let likeliest = (0..n)
+            .max_by(|&a, &b| pmf[a].total_cmp(&pmf[b]))
+            .unwrap_or(0);
         for i in small.into_iter().chain(large) {
-            keep[i as usize] = 1.0;
+            let i = i as usize;
+            if pmf[i] > 0.0 {
+                keep[i] = 1.0;
+            } else {
+                keep[i] = 0.0;
+                alias[i] = likeliest as u32;
+            }
         }
         Alias { keep, alias, pmf }
     }
@@ -103,7 +129,7 @@ mod tests {
     #[test]
     fn the_table_hands_out_each_weight_share() {
         let weights = [3.0, 0.0, 1.0, 0.5, 10.0, 0.25, 2.0];
-        let a = Alias::new(&weights);
+        let a = Alias::new(&weights, |_| true);
         let total: f64 = weights.iter().sum();
         for (i, m) in table_mass(&a).iter().enumerate() {
             assert!((m - weights[i] / total).abs() < 1e-15, "light {i}: {m}");
@@ -119,8 +145,8 @@ mod tests {
 
     #[test]
     fn all_zero_weights_are_uniform_and_empty_is_none() {
-        let a = Alias::new(&[0.0; 4]);
+        let a = Alias::new(&[0.0; 4], |_| true);
         assert_eq!(a.pmf(2), 0.25);
-        assert!(Alias::new(&[]).sample(0.5).is_none());
+        assert!(Alias::new(&[], |_| true).sample(0.5).is_none());
     }
 }

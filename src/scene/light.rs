@@ -171,11 +171,9 @@ macro_rules! light_enum {
             type F = $F;
 
             fn power(&self) -> f64 {
-                match self {
-                    $Light::Spot(l) => l.emission().power(),
-                    $Light::Cylinder(l) => l.emission().power(),
-                    $Light::Point(_) => crate::emission::FOUR_PI,
-                }
+                // As the light reports it in its type (0 for a light that
+                // emits nothing, saturated at the type's largest value).
+                crate::real::Real::to_f64($Light::power(self))
             }
 
             fn fade(&self) -> FadeBound {

@@ -161,16 +161,19 @@ impl<L: SceneLight> Core<L> {
         self.hierarchy.get_or_init(|| Bvh::build(&self.reaches))
     }
 
-    /// The alias table over power × luminance, built now if stale.
+    /// The alias table over power × luminance, built now if stale. A
+    /// light whose probability rounds to 0 in the set's float type is
+    /// never drawn (as if it were black), so that `sample_light` never
+    /// returns a probability of 0 while another light has more.
     fn alias(&self) -> &Alias {
         self.alias.get_or_init(|| {
-            let weights: Vec<f64> = self
-                .lights
-                .iter()
-                .zip(&self.colors)
-                .map(|(light, c)| light.power() * luminance(c.map(Real::to_f64)))
-                .collect();
-            Alias::new(&weights)
+            let weights = relative_weights(
+                self.lights
+                    .iter()
+                    .zip(&self.colors)
+                    .map(|(light, c)| (light.power(), c.map(Real::to_f64))),
+            );
+            Alias::new(&weights, |p| L::F::from_f64(p) > L::F::ZERO)
         })
     }
 
@@ -497,4 +500,31 @@ fn checked_corner<F: Real>(names: [&'static str; 3], c: [F; 3]) -> Result<[f64; 
         finite(names[1], c[1].to_f64())?,
         finite(names[2], c[2].to_f64())?,
     ])
+}
+
+/// Each light's power times the Rec. 709 luminance of its colour,
+/// divided by the largest such product, through binary exponents: the
+/// products themselves may overflow `f64` (a huge power of a bright light) or lose their digits
+/// in its subnormals (a dim one), their ratios to the largest one do not
+/// (down to `2^-1074`).
+fn relative_weights(lights: impl Iterator<Item = (f64, [f64; 3])>) -> Vec<f64> {
+    let parts: Vec<(f64, i32)> = lights
+        .map(|(power, color)| {
+            let (p, ep) = libm::frexp(power);
+            // The colour scaled by a power of two (exactly) to its largest
+            // component's binade.
+            let (_, ec) = libm::frexp(color.iter().fold(0.0, |m: f64, &c| m.max(c)));
+            (p * luminance(color.map(|c| libm::scalbn(c, -ec))), ep + ec)
+        })
+        .collect();
+    let top = parts
+        .iter()
+        .filter(|(m, _)| *m > 0.0)
+        .map(|&(_, e)| e)
+        .max()
+        .unwrap_or(0);
+    parts
+        .iter()
+        .map(|&(m, e)| libm::scalbn(m, e - top))
+        .collect()
 }
