@@ -1716,6 +1716,7 @@ fn sample_light_never_returns_a_probability_of_zero_while_another_light_has_more
     assert_eq!(f64::from(p_dim), 1.0 / (1.0 + 2f64.powi(127)) as f32 as f64);
     assert!(p_dim > 0.0);
     assert_eq!(set.sample_light(0.0), (dim, p_dim));
+    assert_eq!(set.sample_light(0.5), (bright, set.light_pdf(bright)));
     // Past the f32 colour range: the same ratio from a small power (a
     // 1e-6° cone, power 2π·vF/2 = 4.78e-16 sr) and a colour of 1e30.
     let mut set = LightSet::new();
