@@ -179,7 +179,7 @@ macro_rules! sampler_tests {
                         for (id, _) in set.iter() {
                             let pmf = set.light_pmf_at(p, n, id);
                             let lit = luminance(set.color(id).unwrap()) > 0.0;
-                            if !(pmf >= 0.0 && pmf <= 1.0) || (got.is_some() && lit && pmf <= 0.0) {
+                            if !(0.0..=1.0).contains(&pmf) || (got.is_some() && lit && pmf <= 0.0) {
                                 bad.push(format!("{name}: {p} {n}: light {} pmf {pmf}", id.index()));
                             }
                             if got.is_none() && pmf != 0.0 {
