@@ -42,7 +42,7 @@
 
 use std::vec::Vec;
 
-use super::bvh::{reach_meets_ball, Bound, FlatNode};
+use super::bvh::{Bound, FlatNode};
 use super::light::SceneLight;
 use super::reach::{Reach, Shape};
 use crate::models::fade::{FadeKind, FadeModel};
@@ -102,19 +102,22 @@ struct Envelope {
     /// The largest value of the fades that the distance does not bound
     /// (no fade: 1; a cylinder's: its largest); 0 if none.
     flat: f64,
-    /// The classic fades' largest `D0` (negative if none) and an integer
-    /// not above any of their powers.
-    classic: (f64, i32),
+    /// The classic fades' largest `D0` (negative if none).
+    d0: f64,
+    /// An integer not above any classic fade's power (at most 64).
+    classic: u8,
     /// The inverse powers' integer exponents: not above any (for `d >=
-    /// 1`) and not below any (under 1); `None` if none.
-    inverse: Option<(i32, i32)>,
+    /// 1`, at most 64) and not below any (under 1, at most 1100); `None`
+    /// if none.
+    inverse: Option<(u8, u16)>,
 }
 
 impl Envelope {
     fn of(fade: FadeBound, parallel: bool) -> Self {
         let mut e = Envelope {
             flat: 0.0,
-            classic: (-1.0, 0),
+            d0: -1.0,
+            classic: 0,
             inverse: None,
         };
         match fade {
@@ -122,21 +125,21 @@ impl Envelope {
             FadeBound::None => e.flat = 1.0,
             // Integer exponents keep the bound to a few multiplications;
             // capped at 64, past which 2^-64 relative is 0 anyway.
-            FadeBound::Classic { d0, n } => e.classic = (d0, n.floor().min(64.0) as i32),
+            FadeBound::Classic { d0, n } => (e.d0, e.classic) = (d0, n.floor().min(64.0) as u8),
             FadeBound::Inverse { n } => {
-                e.inverse = Some((n.floor().min(64.0) as i32, n.ceil().min(1100.0) as i32));
+                e.inverse = Some((n.floor().min(64.0) as u8, n.ceil().min(1100.0) as u16));
             }
         }
         e
     }
 
     fn merge(a: Envelope, b: Envelope) -> Envelope {
-        let classic = if a.classic.0 < 0.0 {
-            b.classic
-        } else if b.classic.0 < 0.0 {
-            a.classic
+        let (d0, classic) = if a.d0 < 0.0 {
+            (b.d0, b.classic)
+        } else if b.d0 < 0.0 {
+            (a.d0, a.classic)
         } else {
-            (a.classic.0.max(b.classic.0), a.classic.1.min(b.classic.1))
+            (a.d0.max(b.d0), a.classic.min(b.classic))
         };
         let inverse = match (a.inverse, b.inverse) {
             (Some(x), Some(y)) => Some((x.0.min(y.0), x.1.max(y.1))),
@@ -145,6 +148,7 @@ impl Envelope {
         };
         Envelope {
             flat: a.flat.max(b.flat),
+            d0,
             classic,
             inverse,
         }
@@ -153,18 +157,17 @@ impl Envelope {
     /// The bound at distances of at least `d`.
     fn at(&self, d: f64) -> f64 {
         let mut e = self.flat;
-        let (d0, k) = self.classic;
-        if d0 >= 0.0 {
+        if self.d0 >= 0.0 {
             // For every light, d / D0 >= d / D0max, and past 1 a lower
             // power gives less.
-            e = e.max(if d <= d0 {
+            e = e.max(if d <= self.d0 {
                 2.0
             } else {
-                2.0 / (1.0 + (d / d0).powi(k))
+                2.0 / (1.0 + (d / self.d0).powi(i32::from(self.classic)))
             });
         }
         if let Some((low, high)) = self.inverse {
-            let k = if d >= 1.0 { low } else { high };
+            let k = if d >= 1.0 { i32::from(low) } else { i32::from(high) };
             e = e.max(d.powi(-k).min(INVERSE_POWER_CAP));
         }
         e
@@ -246,42 +249,122 @@ impl Part {
         }
     }
 
-    /// What the part's lights give at `s` at most (see the module docs);
-    /// 0 where its bound cannot reach `s`.
-    fn importance(&self, s: &Shading, parallel: bool) -> f64 {
-        if !reach_meets_ball(&self.reach, s.point, self.radius) {
-            return 0.0;
+    /// The part in the form the walk reads.
+    fn pack(&self, parallel: bool) -> Packed {
+        let (cone, cos, sin) = match self.reach.shape {
+            Shape::Cone { cos, sin, .. } if cos > 0.0 => (true, cos, sin),
+            _ => (false, 0.0, 1.0),
+        };
+        Packed {
+            min: self.bound.apexes.min,
+            max: self.bound.apexes.max,
+            centre: self.reach.apex,
+            radius: self.radius,
+            axis: self.reach.axis,
+            cos,
+            sin,
+            range: self.reach.range,
+            luminance: self.luminance,
+            envelope: self.envelope,
+            cone,
+            parallel,
         }
-        let distance = self
-            .bound
-            .apexes
-            .relative_to(s.point)
-            .distance2_to_origin()
-            .sqrt();
-        let fade = self.envelope.at(distance);
-        let cosine = match s.normal {
-            None => 1.0,
-            // The light comes from −axis, within the bound's cone.
-            Some(n) if parallel => match self.reach.shape {
-                Shape::Cone { cos, sin, .. } if cos > 0.0 => {
-                    cos_within(-dot(n, self.reach.axis), sin, cos)
-                }
-                _ => 1.0,
-            },
-            // The light comes from the ball round the locations.
-            Some(n) => {
-                let v = [0, 1, 2].map(|i| self.reach.apex[i] - s.point[i]);
-                let dist = dot(v, v).sqrt();
-                if dist <= self.radius {
-                    1.0
+    }
+}
+
+/// A part as the walk reads it: a ball round its lights' locations, the
+/// cone of cones and range of its reach from the ball's centre, and what
+/// its lights give at most.
+#[derive(Clone, Copy, Debug)]
+struct Packed {
+    /// The box of the lights' locations, for the fade's distance (the
+    /// ball's is too short for an inverse power: a point inside the ball
+    /// but outside the box would get the fade's cap).
+    min: [f64; 3],
+    max: [f64; 3],
+    centre: [f64; 3],
+    radius: f64,
+    axis: [f64; 3],
+    /// The reach's half angle, for `cone`.
+    cos: f64,
+    sin: f64,
+    range: f64,
+    /// `ΣY` over the lights.
+    luminance: f64,
+    envelope: Envelope,
+    /// Whether the reach is a cone below 90° (else the range alone bounds
+    /// it).
+    cone: bool,
+    /// Cylinder lights: their light is parallel, along `−axis`.
+    parallel: bool,
+}
+
+/// Where a part's reach holds a shading point: the distance from the
+/// point to the box, and outside the ball the distance to its centre and
+/// the tangent's length `√(dist² − radius²)`.
+struct Seen {
+    gap: f64,
+    outside: Option<(f64, f64)>,
+}
+
+impl Packed {
+    /// `None` where the part's reach cannot hold `point`: the cone of
+    /// cones swept over the ball misses it, or it is out of range.
+    fn sees(&self, point: [f64; 3]) -> Option<Seen> {
+        let v = [0, 1, 2].map(|i| self.centre[i] - point[i]);
+        let dist2 = dot(v, v);
+        let r = self.radius;
+        let gap = || {
+            let g = [0, 1, 2].map(|i| (self.min[i] - point[i]).max(point[i] - self.max[i]).max(0.0));
+            dot(g, g).sqrt()
+        };
+        if dist2 <= r * r {
+            return Some(Seen {
+                gap: gap(),
+                outside: None,
+            });
+        }
+        let dist = dist2.sqrt();
+        if dist - r > self.range {
+            return None;
+        }
+        let tangent = (dist2 - r * r).sqrt();
+        // The ball round the point subtends β = asin(r / dist) from the
+        // centre: it meets the cone iff the angle to it is at most α + β,
+        // i.e. k >= cos α · tangent − sin α · r (`bvh::reach_meets_ball`).
+        if self.cone && -dot(v, self.axis) < self.cos * tangent - self.sin * r {
+            return None;
+        }
+        Some(Seen {
+            gap: gap(),
+            outside: Some((dist, tangent)),
+        })
+    }
+
+    /// What the part's lights give at `s` at most (see the module docs);
+    /// 0 where its reach cannot hold `s`.
+    fn importance(&self, s: &Shading) -> f64 {
+        let Some(seen) = self.sees(s.point) else {
+            return 0.0;
+        };
+        let cosine = match (s.normal, seen.outside) {
+            (None, _) => 1.0,
+            // The light comes from −axis, within the reach's cone.
+            (Some(n), _) if self.parallel => {
+                if self.cone {
+                    cos_within(-dot(n, self.axis), self.sin, self.cos)
                 } else {
-                    let sin_b = self.radius / dist;
-                    let cos_b = (1.0 - sin_b * sin_b).max(0.0).sqrt();
-                    cos_within(dot(n, v) / dist, sin_b, cos_b)
+                    1.0
                 }
             }
+            // The light comes from the ball round the locations.
+            (Some(_), None) => 1.0,
+            (Some(n), Some((dist, tangent))) => {
+                let v = [0, 1, 2].map(|i| self.centre[i] - s.point[i]);
+                cos_within(dot(n, v) / dist, self.radius / dist, tangent / dist)
+            }
         };
-        self.luminance * fade * cosine
+        self.luminance * self.envelope.at(seen.gap) * cosine
     }
 }
 
@@ -289,9 +372,10 @@ impl Part {
 /// lights' parts.
 #[derive(Clone, Copy, Debug)]
 struct Node {
-    parts: [Option<Part>; PARTS],
     /// `ΣY` over the lights below.
     luminance: f64,
+    /// Its parts, `packed[parts.0..parts.1]`.
+    parts: (u32, u32),
     /// An inner node's second child (the first is the next node).
     right: u32,
     /// A leaf's lights, `order[first..first + count]`; `count` 0 for an
@@ -304,6 +388,8 @@ struct Node {
 #[derive(Clone, Debug)]
 pub(crate) struct Sampler {
     nodes: Vec<Node>,
+    /// Every node's parts, node by node.
+    packed: Vec<Packed>,
     /// Each node's parent (the root's is itself).
     parent: Vec<u32>,
     /// Light indices in leaf order, and each light's leaf.
@@ -363,18 +449,15 @@ impl Sampler {
         colors: &[[L::F; 3]],
         reaches: &[Reach],
     ) -> Self {
-        let luminance: Vec<f64> = colors
-            .iter()
-            .map(|c| luminance(c.map(Real::to_f64)))
-            .collect();
+        let luminance = relative_luminances(colors);
         let mut nodes: Vec<Node> = flat
             .iter()
             .enumerate()
             .map(|(at, f)| {
                 let (first, count) = f.lights.unwrap_or((0, 0));
                 Node {
-                    parts: [None; PARTS],
                     luminance: 0.0,
+                    parts: (0, 0),
                     right: if f.lights.is_some() {
                         0
                     } else {
@@ -388,9 +471,9 @@ impl Sampler {
         let mut parent = std::vec![0u32; nodes.len()];
         let mut leaf_of = std::vec![0u32; lights.len()];
         // Children come after their parent: merge from the last node back.
+        let mut parts = std::vec![[None; PARTS]; nodes.len()];
         for at in (0..nodes.len()).rev() {
             let node = nodes[at];
-            let mut parts = [None; PARTS];
             if node.count > 0 {
                 let ids = &order[node.first as usize..(node.first + node.count) as usize];
                 for &i in ids {
@@ -402,21 +485,32 @@ impl Sampler {
                         Envelope::of(light.fade(), light.is_parallel()),
                     );
                     let k = part_of(reach);
-                    parts[k] = Part::merge(parts[k], Some(part));
+                    parts[at][k] = Part::merge(parts[at][k], Some(part));
                 }
             } else {
                 let (a, b) = (at + 1, node.right as usize);
                 parent[a] = at as u32;
                 parent[b] = at as u32;
-                for (k, part) in parts.iter_mut().enumerate() {
-                    *part = Part::merge(nodes[a].parts[k], nodes[b].parts[k]);
+                for k in 0..PARTS {
+                    parts[at][k] = Part::merge(parts[a][k], parts[b][k]);
                 }
             }
-            nodes[at].luminance = parts.iter().flatten().map(|p| p.luminance).sum();
-            nodes[at].parts = parts;
+            nodes[at].luminance = parts[at].iter().flatten().map(|p| p.luminance).sum();
+        }
+        let mut packed = Vec::new();
+        for (node, parts) in nodes.iter_mut().zip(&parts) {
+            let start = packed.len() as u32;
+            packed.extend(
+                parts
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(k, p)| p.map(|p| p.pack(k == PARALLEL))),
+            );
+            node.parts = (start, packed.len() as u32);
         }
         Sampler {
             nodes,
+            packed,
             parent,
             order: order.to_vec(),
             leaf_of,
@@ -426,21 +520,21 @@ impl Sampler {
 
     pub(crate) fn memory(&self) -> usize {
         self.nodes.capacity() * core::mem::size_of::<Node>()
+            + self.packed.capacity() * core::mem::size_of::<Packed>()
             + (self.parent.capacity() + self.order.capacity() + self.leaf_of.capacity()) * 4
             + self.luminance.capacity() * 8
+    }
+
+    fn parts(&self, at: u32) -> &[Packed] {
+        let (start, end) = self.nodes[at as usize].parts;
+        &self.packed[start as usize..end as usize]
     }
 
     /// The node's importance at `s`: its parts' (see the module docs),
     /// with the floor.
     fn importance(&self, at: u32, s: &Shading) -> f64 {
-        let node = &self.nodes[at as usize];
-        let sum: f64 = node
-            .parts
-            .iter()
-            .enumerate()
-            .filter_map(|(k, p)| p.map(|p| p.importance(s, k == PARALLEL)))
-            .sum();
-        sum.max(node.luminance * FLOOR)
+        let sum: f64 = self.parts(at).iter().map(|p| p.importance(s)).sum();
+        sum.max(self.nodes[at as usize].luminance * FLOOR)
     }
 
     /// The weights of a leaf's lights at `s`: each one's exact
@@ -470,12 +564,7 @@ impl Sampler {
     /// Whether any light can reach `s` at all (the root's bounds).
     fn reaches(&self, s: &Shading) -> bool {
         self.nodes.first().is_some_and(|root| {
-            root.luminance > 0.0
-                && root
-                    .parts
-                    .iter()
-                    .flatten()
-                    .any(|p| reach_meets_ball(&p.reach, s.point, p.radius))
+            root.luminance > 0.0 && self.parts(0).iter().any(|p| p.sees(s.point).is_some())
         })
     }
 
@@ -567,7 +656,23 @@ impl Sampler {
     }
 }
 
+/// Each colour's Rec. 709 luminance over a power of two near the largest
+/// component of them all, so that no sum of them overflows (colours near
+/// `f64::MAX`) and the floors of dim sets stay normal numbers.
+fn relative_luminances<F: Real>(colors: &[[F; 3]]) -> Vec<f64> {
+    let largest = colors
+        .iter()
+        .flatten()
+        .fold(0.0, |m: f64, c| m.max(c.to_f64()));
+    let (_, e) = libm::frexp(largest);
+    colors
+        .iter()
+        .map(|c| luminance(c.map(|c| libm::scalbn(c.to_f64(), -e))))
+        .collect()
+}
+
 /// Whether `x` is above zero: false for zero and for NaN alike.
 fn positive(x: f64) -> bool {
     x > 0.0
 }
+
