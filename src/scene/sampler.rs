@@ -154,6 +154,11 @@ impl Envelope {
         }
     }
 
+    /// Whether the bound depends on the distance.
+    fn by_distance(&self) -> bool {
+        self.d0 >= 0.0 || self.inverse.is_some()
+    }
+
     /// The bound at distances of at least `d`.
     fn at(&self, d: f64) -> f64 {
         let mut e = self.flat;
@@ -299,33 +304,22 @@ struct Packed {
     parallel: bool,
 }
 
-/// Where a part's reach holds a shading point: the distance from the
-/// point to the box, and outside the ball the distance to its centre and
-/// the tangent's length `√(dist² − radius²)`.
-struct Seen {
-    gap: f64,
-    outside: Option<(f64, f64)>,
-}
-
 impl Packed {
-    /// `None` where the part's reach cannot hold `point`: the cone of
-    /// cones swept over the ball misses it, or it is out of range.
-    fn sees(&self, point: [f64; 3]) -> Option<Seen> {
+    /// Whether the part's reach can hold `point`, and there the tangent's
+    /// length `√(dist² − radius²)` from the point to the ball (`None`
+    /// inside the ball) and the offset `v` from the point to the centre.
+    #[inline]
+    fn sees(&self, point: [f64; 3]) -> Option<(Option<f64>, [f64; 3])> {
         let v = [0, 1, 2].map(|i| self.centre[i] - point[i]);
         let dist2 = dot(v, v);
         let r = self.radius;
-        let gap = || {
-            let g = [0, 1, 2].map(|i| (self.min[i] - point[i]).max(point[i] - self.max[i]).max(0.0));
-            dot(g, g).sqrt()
-        };
         if dist2 <= r * r {
-            return Some(Seen {
-                gap: gap(),
-                outside: None,
-            });
+            return Some((None, v));
         }
-        let dist = dist2.sqrt();
-        if dist - r > self.range {
+        // dist − r > range, without the square root (the bound's own
+        // rounding is far below the margin of 2^-40).
+        let reach = self.range + r;
+        if dist2 > reach * reach * (1.0 + 1e-12) {
             return None;
         }
         let tangent = (dist2 - r * r).sqrt();
@@ -335,19 +329,23 @@ impl Packed {
         if self.cone && -dot(v, self.axis) < self.cos * tangent - self.sin * r {
             return None;
         }
-        Some(Seen {
-            gap: gap(),
-            outside: Some((dist, tangent)),
-        })
+        Some((Some(tangent), v))
+    }
+
+    /// The distance from `point` to the box of the lights' locations.
+    fn gap(&self, point: [f64; 3]) -> f64 {
+        let g = [0, 1, 2].map(|i| (self.min[i] - point[i]).max(point[i] - self.max[i]).max(0.0));
+        dot(g, g).sqrt()
     }
 
     /// What the part's lights give at `s` at most (see the module docs);
     /// 0 where its reach cannot hold `s`.
+    #[inline]
     fn importance(&self, s: &Shading) -> f64 {
-        let Some(seen) = self.sees(s.point) else {
+        let Some((tangent, v)) = self.sees(s.point) else {
             return 0.0;
         };
-        let cosine = match (s.normal, seen.outside) {
+        let cosine = match (s.normal, tangent) {
             (None, _) => 1.0,
             // The light comes from −axis, within the reach's cone.
             (Some(n), _) if self.parallel => {
@@ -359,12 +357,25 @@ impl Packed {
             }
             // The light comes from the ball round the locations.
             (Some(_), None) => 1.0,
-            (Some(n), Some((dist, tangent))) => {
-                let v = [0, 1, 2].map(|i| self.centre[i] - s.point[i]);
-                cos_within(dot(n, v) / dist, self.radius / dist, tangent / dist)
+            // `cos_within(n·v / dist, r / dist, tangent / dist)`, with the
+            // divisions by `dist` cancelled.
+            (Some(n), Some(t)) => {
+                let nv = dot(n, v);
+                if nv >= t {
+                    1.0
+                } else {
+                    let dist2 = dot(v, v);
+                    let across = (dist2 - nv * nv).max(0.0).sqrt();
+                    ((nv * t + across * self.radius) / dist2).max(0.0)
+                }
             }
         };
-        self.luminance * self.envelope.at(seen.gap) * cosine
+        let fade = if self.envelope.by_distance() {
+            self.envelope.at(self.gap(s.point))
+        } else {
+            self.envelope.flat
+        };
+        self.luminance * fade * cosine
     }
 }
 
