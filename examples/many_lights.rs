@@ -14,7 +14,8 @@
 //! picks, uniform picks among the lights that light the point (an oracle
 //! no real sampler has) and `sample_light_at` (`light_pmf_at`). Then the
 //! plaza's floor at one sample per pixel with power sampling and with
-//! `sample_light_at`, beside the exact image from `shade_points`.
+//! `sample_light_at`, beside the exact image from `shade_points`, written
+//! to `figures/many_lights.png` (or the folder given as the argument).
 
 #[path = "common/output.rs"]
 mod output;
@@ -23,8 +24,14 @@ mod plaza;
 #[path = "../tests/common/rng.rs"]
 mod rng;
 
+use std::error::Error;
+
 use spotlight::glam::Vec3;
 use spotlight::{CylinderLight, Light, LightId, LightSet, PointLight, SpotLight};
+
+/// The picture: the plaza of this many lights, this many pixels a side.
+const PICTURE_LIGHTS: usize = 4096;
+const PIXELS: usize = 200;
 
 /// Rec. 709 luminance.
 fn luminance(c: Vec3) -> f64 {
@@ -56,7 +63,8 @@ fn mean_and_median(mut v: Vec<f64>) -> (f64, f64) {
     (v.iter().sum::<f64>() / v.len() as f64, v[v.len() / 2])
 }
 
-fn main() {
+fn main() -> Result<(), Box<dyn Error>> {
+    let out_dir = output::out_dir()?;
     println!("| N | points | power, mean (median) | uniform | uniform over the reaching (oracle) | sample_light_at |");
     println!("|---:|---:|---:|---:|---:|---:|");
     for n in [256, 4096, 16384] {
@@ -96,4 +104,92 @@ fn main() {
             .collect();
         println!("| {n} | {} | {} |", points.len(), cells.join(" | "));
     }
+    picture(&out_dir.join("many_lights.png"))
+}
+
+/// One estimate of the direct light at a floor point from one light
+/// picked with probability `p`: `colour · A · max(0, N·L) / p`.
+fn estimate(set: &LightSet, point: Vec3, pick: Option<(LightId, f32)>) -> Vec3 {
+    match pick {
+        Some((id, p)) if p > 0.0 => {
+            let light = set.get(id).expect("a light of the set");
+            let f = light.intensity(point) * Vec3::Z.dot(light.light_direction(point)).max(0.0);
+            set.color(id).expect("a light of the set") * (f / p)
+        }
+        _ => Vec3::ZERO,
+    }
+}
+
+/// The plaza's floor at one sample per pixel, picked by power and by
+/// `sample_light_at`, beside the exact image (`shade_points`), side by
+/// side in one PNG; prints each estimate's relative RMS error.
+fn picture(path: &std::path::Path) -> Result<(), Box<dyn Error>> {
+    let lights = plaza::plaza(PICTURE_LIGHTS, 0x91A2A);
+    let set = plaza_set!(
+        &lights,
+        LightSet,
+        Light,
+        SpotLight,
+        CylinderLight,
+        PointLight,
+        Vec3,
+        f32
+    );
+    let side = plaza::side(PICTURE_LIGHTS) as f32;
+    let points: Vec<Vec3> = (0..PIXELS * PIXELS)
+        .map(|i| {
+            let (row, col) = (i / PIXELS, i % PIXELS);
+            let at = |k: usize| (k as f32 + 0.5) / PIXELS as f32 * side;
+            Vec3::new(at(col), side - at(row), 0.0)
+        })
+        .collect();
+    let mut exact = vec![Vec3::ZERO; points.len()];
+    set.shade_points(&points, &vec![Vec3::Z; points.len()], &mut exact)?;
+    let mut rng = rng::Rng::new(0x1599);
+    let (power, tree): (Vec<Vec3>, Vec<Vec3>) = points
+        .iter()
+        .map(|&p| {
+            let u = rng.unit_f32();
+            (
+                estimate(&set, p, Some(set.sample_light(u))),
+                estimate(&set, p, set.sample_light_at(p, Vec3::Z, u)),
+            )
+        })
+        .unzip();
+    let mean = exact.iter().map(|c| f64::from(c.length())).sum::<f64>() / exact.len() as f64;
+    for (name, image) in [("power (sample_light)", &power), ("sample_light_at", &tree)] {
+        let mse = image
+            .iter()
+            .zip(&exact)
+            .map(|(a, b)| f64::from((*a - *b).length_squared()))
+            .sum::<f64>()
+            / exact.len() as f64;
+        println!(
+            "1 sample per pixel, {name}: RMS error {:.3} of the mean exact value",
+            mse.sqrt() / mean
+        );
+    }
+    // One exposure for all three: the exact image's 99th percentile is
+    // white; gamma 2.2.
+    let mut levels: Vec<f32> = exact.iter().map(|c| c.max_element()).collect();
+    levels.sort_by(f32::total_cmp);
+    let white = levels[levels.len() * 99 / 100].max(f32::MIN_POSITIVE);
+    const GAP: usize = 8;
+    let width = 3 * PIXELS + 2 * GAP;
+    let mut rgb = vec![255u8; width * PIXELS * 3];
+    for (k, image) in [&power, &tree, &exact].into_iter().enumerate() {
+        for (i, c) in image.iter().enumerate() {
+            let (row, col) = (i / PIXELS, i % PIXELS);
+            let at = 3 * (row * width + k * (PIXELS + GAP) + col);
+            for (j, v) in c.to_array().into_iter().enumerate() {
+                rgb[at + j] = (255.0 * (v / white).clamp(0.0, 1.0).powf(1.0 / 2.2)).round() as u8;
+            }
+        }
+    }
+    output::write_png(path, width, PIXELS, &rgb, output::Compression::High)?;
+    println!(
+        "wrote {} (left: power sampling, middle: sample_light_at, right: exact)",
+        path.display()
+    );
+    Ok(())
 }

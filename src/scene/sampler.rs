@@ -172,7 +172,11 @@ impl Envelope {
             });
         }
         if let Some((low, high)) = self.inverse {
-            let k = if d >= 1.0 { i32::from(low) } else { i32::from(high) };
+            let k = if d >= 1.0 {
+                i32::from(low)
+            } else {
+                i32::from(high)
+            };
             e = e.max(d.powi(-k).min(INVERSE_POWER_CAP));
         }
         e
@@ -334,7 +338,11 @@ impl Packed {
 
     /// The distance from `point` to the box of the lights' locations.
     fn gap(&self, point: [f64; 3]) -> f64 {
-        let g = [0, 1, 2].map(|i| (self.min[i] - point[i]).max(point[i] - self.max[i]).max(0.0));
+        let g = [0, 1, 2].map(|i| {
+            (self.min[i] - point[i])
+                .max(point[i] - self.max[i])
+                .max(0.0)
+        });
         dot(g, g).sqrt()
     }
 
@@ -686,4 +694,3 @@ fn relative_luminances<F: Real>(colors: &[[F; 3]]) -> Vec<f64> {
 fn positive(x: f64) -> bool {
     x > 0.0
 }
-
