@@ -510,9 +510,8 @@ impl Sampler {
                 let (a, b) = (at + 1, node.right as usize);
                 parent[a] = at as u32;
                 parent[b] = at as u32;
-                for k in 0..PARTS {
-                    parts[at][k] = Part::merge(parts[a][k], parts[b][k]);
-                }
+                let (pa, pb) = (parts[a], parts[b]);
+                parts[at] = core::array::from_fn(|k| Part::merge(pa[k], pb[k]));
             }
             nodes[at].luminance = parts[at].iter().flatten().map(|p| p.luminance).sum();
         }
