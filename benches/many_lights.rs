@@ -19,7 +19,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use spotlight::glam::Vec3;
-use spotlight::{CylinderLight, Light, LightId, LightSet, PointLight, SpotLight};
+use spotlight::LightId;
 
 /// The best of `runs` timings of `f`.
 fn fastest(runs: usize, mut f: impl FnMut()) -> Duration {
@@ -40,16 +40,7 @@ fn ns_per(t: Duration, n: usize) -> f64 {
 fn main() {
     let n = 16_384;
     let lights = plaza::plaza(n, 0x91A2A);
-    let set = plaza_set!(
-        &lights,
-        LightSet,
-        Light,
-        SpotLight,
-        CylinderLight,
-        PointLight,
-        Vec3,
-        f32
-    );
+    let set = plaza::light_set(&lights);
     let count = 1 << 16;
     let points: Vec<Vec3> = plaza::floor_points(n, count, 0x5EED)
         .into_iter()
@@ -90,16 +81,7 @@ fn main() {
     let mut best = Duration::MAX;
     let mut bytes = (0, 0);
     for _ in 0..3 {
-        let set = plaza_set!(
-            &lights,
-            LightSet,
-            Light,
-            SpotLight,
-            CylinderLight,
-            PointLight,
-            Vec3,
-            f32
-        );
+        let set = plaza::light_set(&lights);
         // The culling hierarchy first (shared with shade_points), then the
         // sampler's tree on it.
         let _ = set.lights_in_box(Vec3::ZERO, Vec3::ZERO);

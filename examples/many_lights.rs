@@ -27,7 +27,7 @@ mod rng;
 use std::error::Error;
 
 use spotlight::glam::Vec3;
-use spotlight::{CylinderLight, Light, LightId, LightSet, PointLight, SpotLight};
+use spotlight::{LightId, LightSet};
 
 /// The picture: the plaza of this many lights, this many pixels a side.
 const PICTURE_LIGHTS: usize = 4096;
@@ -69,16 +69,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     println!("|---:|---:|---:|---:|---:|---:|");
     for n in [256, 4096, 16384] {
         let lights = plaza::plaza(n, 0x91A2A);
-        let set = plaza_set!(
-            &lights,
-            LightSet,
-            Light,
-            SpotLight,
-            CylinderLight,
-            PointLight,
-            Vec3,
-            f32
-        );
+        let set = plaza::light_set(&lights);
         let points = plaza::floor_points(n, 2000, 0xF100 + n as u64);
         let mut v = [(); 4].map(|_| Vec::new());
         for p in &points {
@@ -125,16 +116,7 @@ fn estimate(set: &LightSet, point: Vec3, pick: Option<(LightId, f32)>) -> Vec3 {
 /// side in one PNG; prints each estimate's relative RMS error.
 fn picture(path: &std::path::Path) -> Result<(), Box<dyn Error>> {
     let lights = plaza::plaza(PICTURE_LIGHTS, 0x91A2A);
-    let set = plaza_set!(
-        &lights,
-        LightSet,
-        Light,
-        SpotLight,
-        CylinderLight,
-        PointLight,
-        Vec3,
-        f32
-    );
+    let set = plaza::light_set(&lights);
     let side = plaza::side(PICTURE_LIGHTS) as f32;
     let points: Vec<Vec3> = (0..PIXELS * PIXELS)
         .map(|i| {

@@ -129,6 +129,24 @@ pub fn floor_points(n: usize, count: usize, seed: u64) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// The plaza's lights as a `LightSet` (`f32`, the width of the example
+/// and the benchmark).
+#[allow(dead_code)] // the tests build both widths with `plaza_set!`
+pub fn light_set(lights: &[PlazaLight]) -> spotlight::LightSet {
+    use spotlight::glam::Vec3;
+    use spotlight::{CylinderLight, Light, LightSet, PointLight, SpotLight};
+    crate::plaza_set!(
+        lights,
+        LightSet,
+        Light,
+        SpotLight,
+        CylinderLight,
+        PointLight,
+        Vec3,
+        f32
+    )
+}
+
 /// Builds a set of the plaza's lights in one width: `plaza_set!(lights,
 /// LightSet, Light, SpotLight, CylinderLight, PointLight, Vec3, f32)`
 /// (with this file as module `plaza`).
@@ -140,7 +158,7 @@ macro_rules! plaza_set {
         for l in $lights {
             let (d, n) = (l.fade.0 as $F, l.fade.1 as $F);
             let light: $Light = match l.kind {
-                plaza::Kind::Lamp | plaza::Kind::Flood => {
+                $crate::plaza::Kind::Lamp | $crate::plaza::Kind::Flood => {
                     $Spot::builder(v(l.location), v(l.target))
                         .radius(l.radius as $F)
                         .falloff(l.falloff as $F)
@@ -150,12 +168,12 @@ macro_rules! plaza_set {
                         .expect("a valid spot")
                         .into()
                 }
-                plaza::Kind::Bulb => $Point::builder(v(l.location))
+                $crate::plaza::Kind::Bulb => $Point::builder(v(l.location))
                     .fade(d, n)
                     .build()
                     .expect("a valid bulb")
                     .into(),
-                plaza::Kind::Beam => $Cyl::builder(v(l.location), v(l.target))
+                $crate::plaza::Kind::Beam => $Cyl::builder(v(l.location), v(l.target))
                     .radius(l.radius as $F)
                     .falloff(l.falloff as $F)
                     .tightness(l.tightness as $F)
