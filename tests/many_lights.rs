@@ -361,3 +361,53 @@ sampler_tests!(
     f64,
     2f64.powi(-40)
 );
+
+/// Distances whose squares overflow `f64` (found by the `scene` fuzz
+/// target): a lamp 1e160 above the point it lights, and normals of any
+/// magnitude. The lamp gives the point all its light (on the axis, no
+/// fade); the bulb beside the point gives none (`N·L` = 0).
+#[test]
+fn distances_past_the_square_root_of_f64_max() {
+    use spotlight::glam::DVec3;
+    use spotlight::{DLightSet, DPointLight, DSpotLight};
+    let mut set = DLightSet::new();
+    let lamp = DSpotLight::new(DVec3::new(0.0, 0.0, 1e160), DVec3::ZERO, 10.0, 20.0, 0.0).unwrap();
+    let lamp = set.push(lamp, DVec3::ONE).unwrap();
+    let bulb = set
+        .push(DPointLight::new(DVec3::X).unwrap(), DVec3::ONE)
+        .unwrap();
+    assert_eq!(set.get(lamp).unwrap().intensity(DVec3::ZERO), 1.0);
+    for normal in [DVec3::Z, DVec3::Z * 1e300, DVec3::Z * 1e-300] {
+        let (id, p) = set
+            .sample_light_at(DVec3::ZERO, normal, 0.5)
+            .expect("the lamp lights the point");
+        assert_eq!(id, lamp, "normal {normal}");
+        assert!(p > 0.999, "normal {normal}: p {p}");
+        assert_eq!(set.light_pmf_at(DVec3::ZERO, normal, lamp), p);
+        let q = set.light_pmf_at(DVec3::ZERO, normal, bulb);
+        assert!(
+            q > 0.0 && (p + q - 1.0).abs() < 1e-12,
+            "normal {normal}: {p} + {q}"
+        );
+    }
+}
+
+/// A light whose colour is subnormal keeps a positive probability (found
+/// by the `scene` fuzz target: its floor `Y · 2^-60` underflowed to 0).
+/// Here it lights the point at grazing incidence (`N·L` = 0), so the
+/// floor is all its weight.
+#[test]
+fn a_subnormal_colour_keeps_a_positive_probability() {
+    use spotlight::glam::DVec3;
+    use spotlight::{DLightSet, DPointLight};
+    let mut set = DLightSet::new();
+    set.push(DPointLight::new(DVec3::Z).unwrap(), DVec3::ONE)
+        .unwrap();
+    let dim = set
+        .push(DPointLight::new(DVec3::X).unwrap(), DVec3::splat(1e-310))
+        .unwrap();
+    let p = set.light_pmf_at(DVec3::ZERO, DVec3::Z, dim);
+    assert!(p > 0.0, "{p}");
+    let (_, q) = set.sample_light_at(DVec3::ZERO, DVec3::Z, 1.0).unwrap();
+    assert!(q > 0.0);
+}

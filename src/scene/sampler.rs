@@ -51,6 +51,9 @@ use crate::real::Real;
 /// The weight every node and light keeps, relative to its luminance.
 const FLOOR: f64 = 8.673617379884035e-19; // 2^-60
 
+/// `2^-600`: lengths whose squares overflow `f64` are scaled by it.
+const SHRINK: f64 = 2.409919865102884e-181;
+
 /// The inverse-power fade's cap in the kernels.
 const INVERSE_POWER_CAP: f64 = 18446744073709551616.0; // 2^64
 
@@ -309,20 +312,28 @@ struct Packed {
 }
 
 impl Packed {
-    /// Whether the part's reach can hold `point`, and there the tangent's
-    /// length `√(dist² − radius²)` from the point to the ball (`None`
-    /// inside the ball) and the offset `v` from the point to the centre.
+    /// Whether the part's reach can hold `point`, and there the offset `v`
+    /// from the point to the centre, the ball's radius and the tangent's
+    /// length `√(|v|² − radius²)` from the point to the ball (`None`
+    /// inside the ball), all three scaled by a power of two where `|v|²`
+    /// would overflow (every test and the cosine bound are ratios of
+    /// lengths).
     #[inline]
-    fn sees(&self, point: [f64; 3]) -> Option<(Option<f64>, [f64; 3])> {
-        let v = [0, 1, 2].map(|i| self.centre[i] - point[i]);
-        let dist2 = dot(v, v);
-        let r = self.radius;
+    fn sees(&self, point: [f64; 3]) -> Option<(Option<f64>, [f64; 3], f64)> {
+        let mut v = [0, 1, 2].map(|i| self.centre[i] - point[i]);
+        let (mut r, mut range) = (self.radius, self.range);
+        let mut dist2 = dot(v, v);
+        if !dist2.is_finite() {
+            v = [0, 1, 2].map(|i| self.centre[i] * SHRINK - point[i] * SHRINK);
+            (r, range) = (r * SHRINK, range * SHRINK);
+            dist2 = dot(v, v);
+        }
         if dist2 <= r * r {
-            return Some((None, v));
+            return Some((None, v, r));
         }
         // dist − r > range, without the square root (the bound's own
         // rounding is far below the margin of 2^-40).
-        let reach = self.range + r;
+        let reach = range + r;
         if dist2 > reach * reach * (1.0 + 1e-12) {
             return None;
         }
@@ -333,24 +344,33 @@ impl Packed {
         if self.cone && -dot(v, self.axis) < self.cos * tangent - self.sin * r {
             return None;
         }
-        Some((Some(tangent), v))
+        Some((Some(tangent), v, r))
     }
 
-    /// The distance from `point` to the box of the lights' locations.
+    /// The distance from `point` to the box of the lights' locations
+    /// (scaled where its square would overflow).
     fn gap(&self, point: [f64; 3]) -> f64 {
-        let g = [0, 1, 2].map(|i| {
-            (self.min[i] - point[i])
-                .max(point[i] - self.max[i])
-                .max(0.0)
-        });
-        dot(g, g).sqrt()
+        let gap = |scale: f64| {
+            let g = [0, 1, 2].map(|i| {
+                (self.min[i] * scale - point[i] * scale)
+                    .max(point[i] * scale - self.max[i] * scale)
+                    .max(0.0)
+            });
+            dot(g, g).sqrt() / scale
+        };
+        let d = gap(1.0);
+        if d.is_finite() {
+            d
+        } else {
+            gap(SHRINK)
+        }
     }
 
     /// What the part's lights give at `s` at most (see the module docs);
     /// 0 where its reach cannot hold `s`.
     #[inline]
     fn importance(&self, s: &Shading) -> f64 {
-        let Some((tangent, v)) = self.sees(s.point) else {
+        let Some((tangent, v, r)) = self.sees(s.point) else {
             return 0.0;
         };
         let cosine = match (s.normal, tangent) {
@@ -374,7 +394,7 @@ impl Packed {
                 } else {
                     let dist2 = dot(v, v);
                     let across = (dist2 - nv * nv).max(0.0).sqrt();
-                    ((nv * t + across * self.radius) / dist2).max(0.0)
+                    ((nv * t + across * r) / dist2).max(0.0)
                 }
             }
         };
@@ -434,10 +454,12 @@ impl Shading {
         if !point.iter().chain(&n).all(|c| c.is_finite()) {
             return None;
         }
+        // Scaled to its largest component first, so that neither a huge
+        // nor a tiny normal overflows or underflows on the way.
+        let largest = n.iter().fold(0.0, |m: f64, c| m.max(c.abs()));
+        let n = n.map(|c| c / largest);
         let len = dot(n, n).sqrt();
-        let normal = (len > 0.0).then(|| n.map(|c| c / len));
-        // A normal so small that its length underflows counts as none.
-        let normal = normal.filter(|n| n.iter().all(|c| c.is_finite()));
+        let normal = (largest > 0.0).then(|| n.map(|c| c / len));
         Some(Shading { point, normal })
     }
 }
@@ -552,7 +574,7 @@ impl Sampler {
     /// with the floor.
     fn importance(&self, at: u32, s: &Shading) -> f64 {
         let sum: f64 = self.parts(at).iter().map(|p| p.importance(s)).sum();
-        sum.max(self.nodes[at as usize].luminance * FLOOR)
+        sum.max(floor_of(self.nodes[at as usize].luminance))
     }
 
     /// The weights of a leaf's lights at `s`: each one's exact
@@ -568,7 +590,7 @@ impl Sampler {
             let cosine = s
                 .normal
                 .map_or(1.0, |n| dot(n, l.map(Real::to_f64)).max(0.0));
-            *w = y * a.to_f64() * cosine + y * FLOOR;
+            *w = y * a.to_f64() * cosine + floor_of(y);
         }
         if !positive(w.iter().sum()) {
             // As in `split`: the floors underflowed.
@@ -687,6 +709,18 @@ fn relative_luminances<F: Real>(colors: &[[F; 3]]) -> Vec<f64> {
         .iter()
         .map(|c| luminance(c.map(|c| libm::scalbn(c.to_f64(), -e))))
         .collect()
+}
+
+/// The floor of a weight of luminance `y` (see the module docs): `y ·
+/// 2^-60`, and never 0 for a positive `y` (the smallest positive `f64`
+/// where that product underflows, for a colour `2^-960` or less of the
+/// brightest).
+fn floor_of(y: f64) -> f64 {
+    if y > 0.0 {
+        (y * FLOOR).max(f64::from_bits(1))
+    } else {
+        0.0
+    }
 }
 
 /// Whether `x` is above zero: false for zero and for NaN alike.
