@@ -1,0 +1,7 @@
+//! The `emission` target: see `tests/fuzz_checks/emission.rs` for what it decodes
+//! and asserts.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| spotlight_fuzz::checks::emission::check(data));

@@ -1,0 +1,3 @@
+//! stub
+/// stub
+pub fn check(_data: &[u8]) {}
