@@ -7,10 +7,11 @@
 //!
 //! It asserts what the types document:
 //!
-//! - `new` fails with [`Error::NonFinite`] for a non-finite position or
-//!   parameter (naming one that is), with [`Error::NoAxis`] for `point_at
-//!   == location`, and otherwise only with a range error of its own
-//!   parameters (`OutOfRange`, `NotPositive`, `Negative`), naming one;
+//! - `new` fails only for a non-finite position or parameter
+//!   ([`Error::NonFinite`], naming one that is), `point_at == location`
+//!   ([`Error::NoAxis`]) or a range error of its own parameters
+//!   (`OutOfRange`, `NotPositive`, `Negative`, naming one with its value),
+//!   whichever it checks first; never `NonFinite` when all are finite;
 //! - every value (scalar, batch, points, parallel) is finite and not
 //!   negative, exactly 0 at the location and for non-finite points, and
 //!   within the tier's bound of the independent transcription of
@@ -138,12 +139,10 @@ fn check_error(e: &Error, location: [f64; 3], point_at: [f64; 3], named: &[(&'st
         Error::OutOfRange { parameter, value, .. }
         | Error::NotPositive { parameter, value }
         | Error::Negative { parameter, value } => {
-            assert!(!non_finite && location != point_at, "{}", context());
             assert!(named.iter().any(|&(n, v)| n == parameter && v.to_bits() == value.to_bits()), "{}", context());
         }
         _ => panic!("{}: not an error `new` documents", context()),
     }
-    assert!(non_finite || location == point_at || !matches!(e, Error::NonFinite { .. }), "{}", context());
     let text = e.to_string();
     if let Error::NonFinite { parameter, .. }
     | Error::OutOfRange { parameter, .. }

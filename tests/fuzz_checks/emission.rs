@@ -218,9 +218,11 @@ fn assert_unit(d: [f64; 3], rel: f64, context: &dyn Fn() -> String) {
     assert!((len - 1.0).abs() <= 4.0 * rel, "{}: direction length {len}", context());
 }
 
-/// A cylinder ray's origin: on the disc through the location (within the
-/// rounding of its coordinates), within the falloff of the axis, drawn
-/// with the density `emission_pdf_at` gives there.
+/// A cylinder ray's origin: on the disc through the location, within the
+/// falloff of the axis, drawn with the density `emission_pdf_at` gives
+/// there, all within the rounding of the origin's coordinates (`rel` of
+/// the largest of them, absolute: far from the origin of the scene that
+/// can be more than the falloff).
 fn check_disc(
     p: &Params,
     origin: [f64; 3],
@@ -230,32 +232,31 @@ fn check_disc(
     rel: f64,
     context: &dyn Fn() -> String,
 ) {
-    let a = axis(p);
-    let Some(d) = super::evaluate::offset(p.location, origin) else {
-        // At the location itself.
-        assert!((pdf - at).abs() <= rel * pdf.max(at), "{}: emission_pdf_at {at}", context());
-        return;
-    };
-    // `offset` scales the largest component to 1: the rounding of the
-    // coordinates is then `rel` of the largest coordinate, relative to
-    // the offset.
     let largest = origin
         .iter()
         .chain(&p.location)
         .fold(0.0f64, |m, c| m.max(c.abs()));
-    let scale = (0..3)
-        .map(|i| (origin[i] - p.location[i]).abs())
-        .fold(0.0f64, f64::max);
-    if !scale.is_finite() || scale == 0.0 {
+    if largest > f64::MAX / 4.0 {
+        // Offsets would overflow; the ray's finiteness is checked.
         return;
     }
-    let slack = 4.0 * rel * largest / scale;
-    let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-    let k = (d[0] * a[0] + d[1] * a[1] + d[2] * a[2]) / len;
-    assert!(k.abs() <= slack + 4.0 * rel, "{}: off the disc by {k} (relative)", context());
-    let rho = len * scale;
+    let a = axis(p);
+    let d: [f64; 3] = core::array::from_fn(|i| origin[i] - p.location[i]);
+    // Scaled by the largest component, so that the squares neither
+    // overflow nor underflow.
+    let scale = d.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let d = d.map(|c| if scale > 0.0 { c / scale } else { 0.0 });
+    let k = scale * (d[0] * a[0] + d[1] * a[1] + d[2] * a[2]);
+    let cross = [
+        d[1] * a[2] - d[2] * a[1],
+        d[2] * a[0] - d[0] * a[2],
+        d[0] * a[1] - d[1] * a[0],
+    ];
+    let rho = scale * (cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]).sqrt();
+    let rounding = 4.0 * rel * largest;
+    assert!(k.abs() <= rounding + 4.0 * rel * rho, "{}: {k} off the disc", context());
     let x = rho / p.falloff;
-    let dx = slack * x.max(1.0) + 4.0 * rel;
+    let dx = (rounding / p.falloff + 4.0 * rel * x).min(f64::MAX);
     assert!(x <= 1.0 + dx, "{}: ρ/falloff {x}", context());
     let profile = CylProfile::new(p.radius, p.falloff, p.tightness);
     let spread = if power > 0.0 {

@@ -68,7 +68,7 @@ fn cutoff<F: Float>(b: &mut Bytes) -> f64 {
     match b.below(4) {
         0 => 0.0,
         1 => 1.0 / 1024.0,
-        2 => 0.1,
+        2 => F::round(0.1).into(),
         _ => b.wide::<F>(),
     }
 }
