@@ -9,18 +9,18 @@
 //! `cargo +nightly fuzz run <target> <file>` from `fuzz/`'s parent.
 
 mod common;
-#[allow(dead_code)]
-#[path = "common/sweep.rs"]
-mod sweep;
-#[allow(dead_code)]
-#[path = "common/fade.rs"]
-mod fade;
-#[allow(dead_code, unused_imports)]
-#[path = "common/emission.rs"]
-mod emission_ref;
 #[allow(dead_code, unused_imports)]
 #[path = "common/compat.rs"]
 mod compat_ref;
+#[allow(dead_code, unused_imports)]
+#[path = "common/emission.rs"]
+mod emission_ref;
+#[allow(dead_code)]
+#[path = "common/fade.rs"]
+mod fade;
+#[allow(dead_code)]
+#[path = "common/sweep.rs"]
+mod sweep;
 #[macro_use]
 #[path = "common/compat_types.rs"]
 mod compat_types;
@@ -65,8 +65,17 @@ fn replay(target: &str) {
                 .then(|| path.display().to_string())
         })
         .collect();
-    println!("SUMMARY fuzz_corpus {target}: {} inputs, {} failed", files.len(), failed.len());
-    assert!(failed.is_empty(), "{target}: {} inputs failed:\n{}", failed.len(), failed.join("\n"));
+    println!(
+        "SUMMARY fuzz_corpus {target}: {} inputs, {} failed",
+        files.len(),
+        failed.len()
+    );
+    assert!(
+        failed.is_empty(),
+        "{target}: {} inputs failed:\n{}",
+        failed.len(),
+        failed.join("\n")
+    );
 }
 
 #[test]

@@ -1770,3 +1770,34 @@ fn light_shares_survive_weights_beyond_f64() {
         assert!(p > 0.0 && p == set.light_pdf(id));
     }
 }
+
+/// The many-light sampler takes a shading normal of any length (found by
+/// the `scene` fuzz target, `fuzz/crashes/scene/`): `|n|²` overflowed
+/// from components of about `1e154` on, giving a zero unit normal under
+/// which every light looked dark, and underflowed below about `1e-162`,
+/// taking the point for one in a volume; either way a lamp above the
+/// surface and one below it were picked alike.
+#[test]
+fn sample_light_at_takes_normals_of_any_length() {
+    use spotlight::glam::DVec3;
+    use spotlight::DSpotLight;
+    let mut set = DLightSet::new();
+    for z in [10.0, -10.0] {
+        let lamp = DSpotLight::new(DVec3::new(0.0, 0.0, z), DVec3::ZERO, 20.0, 30.0, 0.0).unwrap();
+        set.push(lamp, DVec3::ONE).unwrap();
+    }
+    let ids: Vec<LightId> = set.iter().map(|(id, _)| id).collect();
+    for length in [1e-300, 1e-200, 1e-160, 1.0, 1e160, 1e200, 1e300] {
+        let up = DVec3::Z * length;
+        let above = set.light_pmf_at(DVec3::ZERO, up, ids[0]);
+        let below = set.light_pmf_at(DVec3::ZERO, up, ids[1]);
+        assert!(
+            above > 0.99 && below < 0.01,
+            "normal {up:?}: above {above}, below {below}"
+        );
+        let (id, p) = set
+            .sample_light_at(DVec3::ZERO, up, 0.5)
+            .expect("lamps reach the point");
+        assert_eq!((id, p), (ids[0], above), "normal {up:?}");
+    }
+}

@@ -173,8 +173,9 @@ macro_rules! light_set {
             ///
             /// A light is skipped only where its attenuation is below the
             /// cutoff, so `out` differs from the sum over every light by
-            /// at most `Σ |color| · cutoff` over the skipped lights; with a
-            /// cutoff of 0 it is that sum, bit for bit. Non-finite points
+            /// at most `Σ |color| · cutoff · |N|` over the skipped lights
+            /// (`Σ |color| · cutoff` for unit normals); with a cutoff of 0
+            /// it is that sum, bit for bit. Non-finite points
             /// get 0, and so does every term that would be NaN.
             ///
             /// # Errors
@@ -268,7 +269,8 @@ macro_rules! light_set {
             /// The probability that [`sample_light_at`](Self::sample_light_at)
             /// picks `id` at this shading point: the one it returns with
             /// `id`, for multiple importance sampling (0 for an id the set
-            /// does not have, and wherever `sample_light_at` is `None`).
+            /// does not have, and wherever `sample_light_at` is `None` for
+            /// a finite `u`; it does not depend on `u`).
             pub fn light_pmf_at(&self, point: glam::$V, normal: glam::$V, id: LightId) -> $F {
                 crate::scene::probability::<$F>(self.core.light_pmf_at(point.to_array(), normal.to_array(), id))
             }

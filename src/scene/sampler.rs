@@ -329,10 +329,17 @@ impl Shading {
         if !point.iter().chain(&n).all(|c| c.is_finite()) {
             return None;
         }
-        let len = dot(n, n).sqrt();
-        let normal = (len > 0.0).then(|| n.map(|c| c / len));
-        // A normal so small that its length underflows counts as none.
-        let normal = normal.filter(|n| n.iter().all(|c| c.is_finite()));
+        // Scaled by its largest component first, so that a normal of any
+        // length normalises: `|n|²` alone overflows from about `1e154` (the
+        // unit normal was then 0, and every light looked dark) and
+        // underflows below `1e-162` (the point was then taken for one in
+        // a volume, lit from behind too).
+        let largest = n.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+        let normal = (largest > 0.0).then(|| {
+            let n = n.map(|c| c / largest);
+            let len = dot(n, n).sqrt();
+            n.map(|c| c / len)
+        });
         Some(Shading { point, normal })
     }
 }

@@ -63,26 +63,45 @@ pub fn check(data: &[u8]) {
 
 /// The profile's parameters from four floats and a byte, with their names
 /// as the constructors' errors give them.
-fn params(profile: usize, [a, b, c, d]: [f64; 4], range: bool) -> (Params, Vec<(&'static str, f64)>) {
+fn params(
+    profile: usize,
+    [a, b, c, d]: [f64; 4],
+    range: bool,
+) -> (Params, Vec<(&'static str, f64)>) {
     match profile {
         0 => (
-            Params::Mitsuba { cutoff_angle: a, beam_width: b },
+            Params::Mitsuba {
+                cutoff_angle: a,
+                beam_width: b,
+            },
             vec![("cutoff_angle", a), ("beam_width", b)],
         ),
         1 => (
-            Params::Cycles { spot_size: a, spot_blend: b },
+            Params::Cycles {
+                spot_size: a,
+                spot_blend: b,
+            },
             vec![("spot_size", a), ("spot_blend", b)],
         ),
         2 => (
-            Params::LuxCore { cone_angle: a, cone_delta_angle: b },
+            Params::LuxCore {
+                cone_angle: a,
+                cone_delta_angle: b,
+            },
             vec![("cone_angle", a), ("cone_delta_angle", b)],
         ),
         3 => (
-            Params::Pbrt { cone_angle: a, cone_delta_angle: b },
+            Params::Pbrt {
+                cone_angle: a,
+                cone_delta_angle: b,
+            },
             vec![("cone_angle", a), ("cone_delta_angle", b)],
         ),
         4 => (
-            Params::Pbrt3 { cone_angle: a, cone_delta_angle: b },
+            Params::Pbrt3 {
+                cone_angle: a,
+                cone_delta_angle: b,
+            },
             vec![("cone_angle", a), ("cone_delta_angle", b)],
         ),
         5 => {
@@ -91,29 +110,64 @@ fn params(profile: usize, [a, b, c, d]: [f64; 4], range: bool) -> (Params, Vec<(
                 names.push(("range", c));
             }
             (
-                Params::Gltf { inner_cone_angle: a, outer_cone_angle: b, range: range.then_some(c) },
+                Params::Gltf {
+                    inner_cone_angle: a,
+                    outer_cone_angle: b,
+                    range: range.then_some(c),
+                },
                 names,
             )
         }
         6 => (
-            Params::Three { angle: a, penumbra: b, decay: c, distance: d },
+            Params::Three {
+                angle: a,
+                penumbra: b,
+                decay: c,
+                distance: d,
+            },
             vec![("angle", a), ("penumbra", b), ("decay", c), ("distance", d)],
         ),
         7 => (
-            Params::Filament { inner: a, outer: b, falloff: c },
+            Params::Filament {
+                inner: a,
+                outer: b,
+                falloff: c,
+            },
             vec![("inner", a), ("outer", b), ("falloff", c)],
         ),
         8 => (
-            Params::Bevy { inner_angle: a, outer_angle: b, range: c },
+            Params::Bevy {
+                inner_angle: a,
+                outer_angle: b,
+                range: c,
+            },
             vec![("inner_angle", a), ("outer_angle", b), ("range", c)],
         ),
         9 => (
-            Params::Unreal { inner_cone_angle: a, outer_cone_angle: b, attenuation_radius: c },
-            vec![("inner_cone_angle", a), ("outer_cone_angle", b), ("attenuation_radius", c)],
+            Params::Unreal {
+                inner_cone_angle: a,
+                outer_cone_angle: b,
+                attenuation_radius: c,
+            },
+            vec![
+                ("inner_cone_angle", a),
+                ("outer_cone_angle", b),
+                ("attenuation_radius", c),
+            ],
         ),
         _ => (
-            Params::Godot { spot_angle: a, spot_attenuation: b, range: c, attenuation: d },
-            vec![("spot_angle", a), ("spot_attenuation", b), ("range", c), ("attenuation", d)],
+            Params::Godot {
+                spot_angle: a,
+                spot_attenuation: b,
+                range: c,
+                attenuation: d,
+            },
+            vec![
+                ("spot_angle", a),
+                ("spot_attenuation", b),
+                ("range", c),
+                ("attenuation", d),
+            ],
         ),
     }
 }
@@ -123,7 +177,11 @@ fn check_error(e: &Error, location: [f64; 3], point_at: [f64; 3], named: &[(&'st
     let positions: Vec<(&'static str, f64)> = ["location.x", "location.y", "location.z"]
         .into_iter()
         .zip(location)
-        .chain(["point_at.x", "point_at.y", "point_at.z"].into_iter().zip(point_at))
+        .chain(
+            ["point_at.x", "point_at.y", "point_at.z"]
+                .into_iter()
+                .zip(point_at),
+        )
         .collect();
     let all: Vec<(&'static str, f64)> = positions.iter().chain(named).copied().collect();
     let non_finite = all.iter().any(|(_, v)| !v.is_finite());
@@ -131,15 +189,32 @@ fn check_error(e: &Error, location: [f64; 3], point_at: [f64; 3], named: &[(&'st
     match *e {
         Error::NonFinite { parameter, value } => {
             assert!(!value.is_finite(), "{}", context());
-            assert!(all.iter().any(|&(n, v)| n == parameter && v.to_bits() == value.to_bits()), "{}", context());
+            assert!(
+                all.iter()
+                    .any(|&(n, v)| n == parameter && v.to_bits() == value.to_bits()),
+                "{}",
+                context()
+            );
         }
         Error::NoAxis { point } => {
-            assert!(!non_finite && location == point_at && point == location, "{}", context());
+            assert!(
+                !non_finite && location == point_at && point == location,
+                "{}",
+                context()
+            );
         }
-        Error::OutOfRange { parameter, value, .. }
+        Error::OutOfRange {
+            parameter, value, ..
+        }
         | Error::NotPositive { parameter, value }
         | Error::Negative { parameter, value } => {
-            assert!(named.iter().any(|&(n, v)| n == parameter && v.to_bits() == value.to_bits()), "{}", context());
+            assert!(
+                named
+                    .iter()
+                    .any(|&(n, v)| n == parameter && v.to_bits() == value.to_bits()),
+                "{}",
+                context()
+            );
         }
         _ => panic!("{}: not an error `new` documents", context()),
     }
@@ -157,17 +232,30 @@ fn check_error(e: &Error, location: [f64; 3], point_at: [f64; 3], named: &[(&'st
 fn check_fade_match(distance: f64, power: f64) {
     let usable = |x: f64| x.is_finite() && x > 0.0;
     let m = FadeMatch::new(distance, power);
-    assert_eq!(m.is_some(), usable(distance) && usable(power), "FadeMatch::new({distance}, {power}): {m:?}");
+    assert_eq!(
+        m.is_some(),
+        usable(distance) && usable(power),
+        "FadeMatch::new({distance}, {power}): {m:?}"
+    );
     if let Some(m) = m {
         assert_eq!(m.exponent, power);
-        assert!(m.intensity >= 0.0 && m.within_one_percent_beyond >= 0.0, "{m:?}");
+        assert!(
+            m.intensity >= 0.0 && m.within_one_percent_beyond >= 0.0,
+            "{m:?}"
+        );
     }
 }
 
 /// A fit's errors.
 fn check_fitted(max_error: f64, rms_error: f64, what: &str) {
-    assert!(max_error.is_finite() && rms_error.is_finite(), "{what}: max {max_error}, rms {rms_error}");
-    assert!(0.0 <= rms_error && rms_error <= max_error * (1.0 + 1e-12) + 1e-300, "{what}: max {max_error}, rms {rms_error}");
+    assert!(
+        max_error.is_finite() && rms_error.is_finite(),
+        "{what}: max {max_error}, rms {rms_error}"
+    );
+    assert!(
+        0.0 <= rms_error && rms_error <= max_error * (1.0 + 1e-12) + 1e-300,
+        "{what}: max {max_error}, rms {rms_error}"
+    );
 }
 
 /// `$T::new(l, p, …)` for the profile's parameters, boxed with its tier
@@ -180,11 +268,20 @@ macro_rules! build {
         macro_rules! boxed {
             ($T:ident, $light:expr) => {
                 $light.map(|light| {
-                    let light = light.with_accuracy($accuracy).with_kernel($kernel).expect("a supported kernel");
+                    let light = light
+                        .with_accuracy($accuracy)
+                        .with_kernel($kernel)
+                        .expect("a supported kernel");
                     if fit {
                         let there = light.to_pov();
                         check_fitted(there.max_error, there.rms_error, "to_pov");
-                        let back = $Pov::new(l, p, there.light.radius(), there.light.falloff(), there.light.tightness());
+                        let back = $Pov::new(
+                            l,
+                            p,
+                            there.light.radius(),
+                            there.light.falloff(),
+                            there.light.tightness(),
+                        );
                         if let Ok(pov) = back {
                             let again = $T::from_pov(&pov);
                             check_fitted(again.max_error, again.rms_error, "from_pov");
@@ -195,24 +292,74 @@ macro_rules! build {
             };
         }
         match $params {
-            Params::Mitsuba { cutoff_angle: a, beam_width: b } => boxed!($Mitsuba, $Mitsuba::new(l, p, a as $F, b as $F)),
-            Params::Cycles { spot_size: a, spot_blend: b } => boxed!($Cycles, $Cycles::new(l, p, a as $F, b as $F)),
-            Params::LuxCore { cone_angle: a, cone_delta_angle: b } => boxed!($LuxCore, $LuxCore::new(l, p, a as $F, b as $F)),
-            Params::Pbrt { cone_angle: a, cone_delta_angle: b } => boxed!($Pbrt, $Pbrt::new(l, p, a as $F, b as $F)),
-            Params::Pbrt3 { cone_angle: a, cone_delta_angle: b } => boxed!($Pbrt3, $Pbrt3::new(l, p, a as $F, b as $F)),
-            Params::Gltf { inner_cone_angle: a, outer_cone_angle: b, range } => {
-                boxed!($Gltf, $Gltf::new(l, p, a as $F, b as $F, range.map(|r| r as $F)))
+            Params::Mitsuba {
+                cutoff_angle: a,
+                beam_width: b,
+            } => boxed!($Mitsuba, $Mitsuba::new(l, p, a as $F, b as $F)),
+            Params::Cycles {
+                spot_size: a,
+                spot_blend: b,
+            } => boxed!($Cycles, $Cycles::new(l, p, a as $F, b as $F)),
+            Params::LuxCore {
+                cone_angle: a,
+                cone_delta_angle: b,
+            } => boxed!($LuxCore, $LuxCore::new(l, p, a as $F, b as $F)),
+            Params::Pbrt {
+                cone_angle: a,
+                cone_delta_angle: b,
+            } => boxed!($Pbrt, $Pbrt::new(l, p, a as $F, b as $F)),
+            Params::Pbrt3 {
+                cone_angle: a,
+                cone_delta_angle: b,
+            } => boxed!($Pbrt3, $Pbrt3::new(l, p, a as $F, b as $F)),
+            Params::Gltf {
+                inner_cone_angle: a,
+                outer_cone_angle: b,
+                range,
+            } => {
+                boxed!(
+                    $Gltf,
+                    $Gltf::new(l, p, a as $F, b as $F, range.map(|r| r as $F))
+                )
             }
-            Params::Three { angle: a, penumbra: b, decay: c, distance: d } => {
-                boxed!($Three, $Three::new(l, p, a as $F, b as $F, c as $F, d as $F))
+            Params::Three {
+                angle: a,
+                penumbra: b,
+                decay: c,
+                distance: d,
+            } => {
+                boxed!(
+                    $Three,
+                    $Three::new(l, p, a as $F, b as $F, c as $F, d as $F)
+                )
             }
-            Params::Filament { inner: a, outer: b, falloff: c } => boxed!($Filament, $Filament::new(l, p, a as $F, b as $F, c as $F)),
-            Params::Bevy { inner_angle: a, outer_angle: b, range: c } => boxed!($Bevy, $Bevy::new(l, p, a as $F, b as $F, c as $F)),
-            Params::Unreal { inner_cone_angle: a, outer_cone_angle: b, attenuation_radius: c } => {
+            Params::Filament {
+                inner: a,
+                outer: b,
+                falloff: c,
+            } => boxed!($Filament, $Filament::new(l, p, a as $F, b as $F, c as $F)),
+            Params::Bevy {
+                inner_angle: a,
+                outer_angle: b,
+                range: c,
+            } => boxed!($Bevy, $Bevy::new(l, p, a as $F, b as $F, c as $F)),
+            Params::Unreal {
+                inner_cone_angle: a,
+                outer_cone_angle: b,
+                attenuation_radius: c,
+            } => {
                 boxed!($Unreal, $Unreal::new(l, p, a as $F, b as $F, c as $F))
             }
-            Params::Godot { spot_angle: a, spot_attenuation: b, range: c, attenuation: d } => {
-                boxed!($Godot, $Godot::new(l, p, a as $F, b as $F, c as $F, d as $F))
+            Params::Godot {
+                spot_angle: a,
+                spot_attenuation: b,
+                range: c,
+                attenuation: d,
+            } => {
+                boxed!(
+                    $Godot,
+                    $Godot::new(l, p, a as $F, b as $F, c as $F, d as $F)
+                )
             }
         }
     }};

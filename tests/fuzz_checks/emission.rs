@@ -67,7 +67,11 @@ fn folded_degrees(x: f64) -> f64 {
 
 /// The spot's reference profile.
 fn spot_profile(p: &Params) -> SpotProfile {
-    SpotProfile::new(folded_degrees(p.radius), folded_degrees(p.falloff), p.tightness)
+    SpotProfile::new(
+        folded_degrees(p.radius),
+        folded_degrees(p.falloff),
+        p.tightness,
+    )
 }
 
 /// The light's unit axis, in `f64`.
@@ -135,7 +139,11 @@ macro_rules! width {
                 let context = || format!("{p:?}: u {u:?}: {e:?}");
                 let origin = e.origin.to_array().map(f64::from);
                 let direction = e.direction.to_array().map(f64::from);
-                assert!(origin.iter().chain(&direction).all(|c| c.is_finite()), "{}", context());
+                assert!(
+                    origin.iter().chain(&direction).all(|c| c.is_finite()),
+                    "{}",
+                    context()
+                );
                 assert!(e.pdf.is_finite() && e.pdf >= 0.0, "{}", context());
                 assert_eq!(e.weight.to_bits(), power.to_bits(), "{}", context());
                 if power == 0.0 {
@@ -149,7 +157,11 @@ macro_rules! width {
                         let profile = spot_profile(&p);
                         let theta = angle_between(direction, axis(&p));
                         let slack = theta * $angle + $angle;
-                        assert!(theta <= profile.theta_lit() + slack, "{}: θ {theta}", context());
+                        assert!(
+                            theta <= profile.theta_lit() + slack,
+                            "{}: θ {theta}",
+                            context()
+                        );
                         let at = f64::from(l.emission_pdf(e.direction));
                         let spread = if power > 0.0 {
                             profile.spread(theta, slack) / f64::from(power)
@@ -157,7 +169,11 @@ macro_rules! width {
                             0.0
                         };
                         let tol = $rel * pdf.max(at) + spread * (1.0 + $rel);
-                        assert!((pdf - at).abs() <= tol, "{}: emission_pdf {at}, tolerance {tol}", context());
+                        assert!(
+                            (pdf - at).abs() <= tol,
+                            "{}: emission_pdf {at}, tolerance {tol}",
+                            context()
+                        );
                     }
                     $Light::Point(l) => {
                         assert_eq!(origin, p.location, "{}", context());
@@ -170,7 +186,15 @@ macro_rules! width {
                         assert_eq!(e.direction, l.axis(), "{}", context());
                         let saturated = origin.iter().any(|c| c.abs() == f64::from($F::MAX));
                         if !saturated {
-                            check_disc(&p, origin, pdf, f64::from(l.emission_pdf_at(e.origin)), f64::from(power), $rel, &context);
+                            check_disc(
+                                &p,
+                                origin,
+                                pdf,
+                                f64::from(l.emission_pdf_at(e.origin)),
+                                f64::from(power),
+                                $rel,
+                                &context,
+                            );
                         }
                     }
                 }
@@ -215,7 +239,11 @@ fn axis_or_z(p: &Params) -> [f64; 3] {
 /// A unit vector within `rel` of length 1 (a few rounding steps).
 fn assert_unit(d: [f64; 3], rel: f64, context: &dyn Fn() -> String) {
     let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-    assert!((len - 1.0).abs() <= 4.0 * rel, "{}: direction length {len}", context());
+    assert!(
+        (len - 1.0).abs() <= 4.0 * rel,
+        "{}: direction length {len}",
+        context()
+    );
 }
 
 /// A cylinder ray's origin: on the disc through the location, within the
@@ -254,7 +282,11 @@ fn check_disc(
     ];
     let rho = scale * (cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]).sqrt();
     let rounding = 4.0 * rel * largest;
-    assert!(k.abs() <= rounding + 4.0 * rel * rho, "{}: {k} off the disc", context());
+    assert!(
+        k.abs() <= rounding + 4.0 * rel * rho,
+        "{}: {k} off the disc",
+        context()
+    );
     let x = rho / p.falloff;
     let dx = (rounding / p.falloff + 4.0 * rel * x).min(f64::MAX);
     assert!(x <= 1.0 + dx, "{}: ρ/falloff {x}", context());
@@ -265,7 +297,11 @@ fn check_disc(
         0.0
     };
     let tol = rel * pdf.max(at) + spread * (1.0 + rel);
-    assert!((pdf - at).abs() <= tol, "{}: emission_pdf_at {at}, tolerance {tol}", context());
+    assert!(
+        (pdf - at).abs() <= tol,
+        "{}: emission_pdf_at {at}, tolerance {tol}",
+        context()
+    );
 }
 
 /// The relative rounding of one `f32` step, with room for a few.
@@ -273,5 +309,25 @@ const REL_F32: f64 = 4.0 / (1u64 << 24) as f64;
 /// The same in `f64`.
 const REL_F64: f64 = 16.0 / (1u64 << 53) as f64;
 
-width!(check_f32, f32, Vec3, Light, Emission, build32, REL_F32, POWER_REL_F32, REL_F32);
-width!(check_f64, f64, DVec3, DLight, DEmission, build64, REL_F64, POWER_REL_F64, REL_F64);
+width!(
+    check_f32,
+    f32,
+    Vec3,
+    Light,
+    Emission,
+    build32,
+    REL_F32,
+    POWER_REL_F32,
+    REL_F32
+);
+width!(
+    check_f64,
+    f64,
+    DVec3,
+    DLight,
+    DEmission,
+    build64,
+    REL_F64,
+    POWER_REL_F64,
+    REL_F64
+);

@@ -105,7 +105,11 @@ impl Params {
                 .map(|&(parameter, value)| Error::Negative { parameter, value }),
         );
         if self.kind != Kind::Point {
-            let finite = self.location.iter().chain(&self.point_at).all(|c| c.is_finite());
+            let finite = self
+                .location
+                .iter()
+                .chain(&self.point_at)
+                .all(|c| c.is_finite());
             if finite && self.location == self.point_at {
                 out.push(Error::NoAxis {
                     point: self.location,
@@ -128,11 +132,17 @@ impl Params {
         let allowed = self.allowed_errors();
         match built {
             Ok(light) => {
-                assert!(allowed.is_empty(), "{self:?}: built, but must fail with one of {allowed:?}");
+                assert!(
+                    allowed.is_empty(),
+                    "{self:?}: built, but must fail with one of {allowed:?}"
+                );
                 Some(light)
             }
             Err(e) => {
-                assert!(allowed.contains(&e), "{self:?}: {e:?} is not one of {allowed:?}");
+                assert!(
+                    allowed.contains(&e),
+                    "{self:?}: {e:?} is not one of {allowed:?}"
+                );
                 let text = e.to_string();
                 if let Error::NonFinite { parameter, value }
                 | Error::Negative { parameter, value }

@@ -103,7 +103,12 @@ macro_rules! width {
                 let mut par = vec![-1.0; n];
                 light.par_intensity_batch(&xs, &ys, &zs, &mut par).unwrap();
                 for i in 0..n {
-                    assert_eq!(par[i].to_bits(), batch[i].to_bits(), "par at {:?}", points[i]);
+                    assert_eq!(
+                        par[i].to_bits(),
+                        batch[i].to_bits(),
+                        "par at {:?}",
+                        points[i]
+                    );
                 }
             }
             // A length mismatch is an error, with `out` untouched.
@@ -112,7 +117,10 @@ macro_rules! width {
                 light.intensity_batch(&xs, &ys, &zs, &mut longer),
                 Err(Error::LengthMismatch { .. })
             ));
-            assert!(longer.iter().all(|&v| v == -1.0), "out touched on a length mismatch");
+            assert!(
+                longer.iter().all(|&v| v == -1.0),
+                "out touched on a length mismatch"
+            );
 
             let reference = p.reference();
             let tier = $tier(p.accuracy);
@@ -121,10 +129,18 @@ macro_rules! width {
             for (i, &q) in points.iter().enumerate() {
                 let finite = q.iter().all(|c| c.is_finite());
                 let scalar = light.intensity(vs[i]);
-                for (what, got) in [("scalar", scalar), ("batch", batch[i]), ("points", via_points[i])] {
+                for (what, got) in [
+                    ("scalar", scalar),
+                    ("batch", batch[i]),
+                    ("points", via_points[i]),
+                ] {
                     let got = f64::from(got);
                     let context = || format!("{what} {p:?} at {q:?}: {got}");
-                    assert!(got.is_finite() && (0.0..=bound).contains(&got), "{}", context());
+                    assert!(
+                        got.is_finite() && (0.0..=bound).contains(&got),
+                        "{}",
+                        context()
+                    );
                     if !finite || q == p.location {
                         assert_eq!(got, 0.0, "{}", context());
                     } else if moderate_light && moderate(&q) {
@@ -144,7 +160,9 @@ macro_rules! width {
         impl Direction for $Light {
             type V = $V;
             fn direction(&self, point: $V) -> [f64; 3] {
-                Attenuation::light_direction(self, point).to_array().map(f64::from)
+                Attenuation::light_direction(self, point)
+                    .to_array()
+                    .map(f64::from)
             }
             fn reversed_axis(&self) -> Option<[f64; 3]> {
                 match self {
@@ -191,9 +209,31 @@ fn check_direction<L: Direction>(light: &L, p: &Params, q: [f64; 3], v: L::V, al
     if aligned {
         let want = unit_towards(q, p.location).expect("q is not the location");
         let cos = d[0] * want[0] + d[1] * want[1] + d[2] * want[2];
-        assert!(cos >= 1.0 - L::ALIGNED, "{}: cos {cos} to {want:?}", context());
+        assert!(
+            cos >= 1.0 - L::ALIGNED,
+            "{}: cos {cos} to {want:?}",
+            context()
+        );
     }
 }
 
-width!(check_f32, f32, Vec3, Light, build32, tier32, UNIT_F32, ALIGNED_F32);
-width!(check_f64, f64, DVec3, DLight, build64, tier64, UNIT_F64, ALIGNED_F64);
+width!(
+    check_f32,
+    f32,
+    Vec3,
+    Light,
+    build32,
+    tier32,
+    UNIT_F32,
+    ALIGNED_F32
+);
+width!(
+    check_f64,
+    f64,
+    DVec3,
+    DLight,
+    build64,
+    tier64,
+    UNIT_F64,
+    ALIGNED_F64
+);

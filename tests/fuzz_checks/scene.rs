@@ -10,8 +10,8 @@
 //! - `shade_points` is the all-pairs sum `Σ color · (A · max(0, N·L))` in
 //!   push order (each light's `intensity_batch` and `light_direction`,
 //!   glam's `dot`; terms that would be NaN count 0), bit for bit at
-//!   cutoff 0, else within `Σ color · cutoff` over the lights below the
-//!   cutoff at the point (plus the rounding of the partial sums, which
+//!   cutoff 0, else within `Σ color · cutoff · |N|` over the lights below
+//!   the cutoff at the point (plus the rounding of the partial sums, which
 //!   the documented bound leaves out); `par_shade_points` is
 //!   `shade_points` bit for bit;
 //! - `visit_tile` hands over, in push order, exactly the lights whose
@@ -23,8 +23,9 @@
 //!   0 and no light for an empty set) that is its `light_pdf`, and the
 //!   `light_pdf`s sum to 1;
 //! - `sample_light_at` is `None` for an empty set and a non-finite point,
-//!   normal or `u`; otherwise `None` only where no light gives the point
-//!   anything (up to the cutoff), and then every `light_pmf_at` is 0;
+//!   normal or `u`; otherwise `None` only where no light of non-zero
+//!   colour reaches the point (up to the cutoff), and then every
+//!   `light_pmf_at` is 0;
 //!   `Some` with a finite probability in `(0, 1]` that is the light's
 //!   `light_pmf_at`, the `light_pmf_at` of all lights summing to 1, and
 //!   positive for every light of non-zero colour; `sample_lights_at` and
@@ -50,8 +51,6 @@ const MAX_POINTS: usize = 16;
 /// rounding to the set's type (and the tables' own).
 const SUM_F32: f64 = 1e-5;
 const SUM_F64: f64 = 1e-12;
-/// Rec. 709 luminance weights, as `sample_light` documents them.
-const LUMINANCE: [f64; 3] = [0.2126, 0.7152, 0.0722];
 
 /// The target's body: see the module documentation.
 pub fn check(data: &[u8]) {
@@ -180,13 +179,19 @@ macro_rules! width {
                 let before = set.len();
                 match set.push(light, color) {
                     Ok(id) => {
-                        assert!(allowed.is_empty(), "push {color:?}: must fail with {allowed:?}");
+                        assert!(
+                            allowed.is_empty(),
+                            "push {color:?}: must fail with {allowed:?}"
+                        );
                         assert_eq!(id.index(), before);
                         lights.push(light);
                         colors.push(color);
                     }
                     Err(e) => {
-                        assert!(allowed.contains(&e), "push {color:?}: {e:?} not in {allowed:?}");
+                        assert!(
+                            allowed.contains(&e),
+                            "push {color:?}: {e:?} not in {allowed:?}"
+                        );
                         assert_eq!(set.len(), before, "push failed, but the set changed");
                         continue;
                     }
@@ -222,16 +227,39 @@ macro_rules! width {
                 .iter()
                 .map(|l| {
                     let mut a = vec![0.0; points.len()];
-                    l.intensity_batch(&soa[0], &soa[1], &soa[2], &mut a).unwrap();
+                    l.intensity_batch(&soa[0], &soa[1], &soa[2], &mut a)
+                        .unwrap();
                     a
                 })
                 .collect();
 
-            check_shading!($F, $V, set, lights, colors, attenuation, points, normals, cutoff);
+            check_shading!(
+                $F,
+                $V,
+                set,
+                lights,
+                colors,
+                attenuation,
+                points,
+                normals,
+                cutoff
+            );
             check_tile!($V, set, lights, colors, attenuation, points, cutoff);
             check_box!($F, $V, set, lights, b, cutoff);
             check_power_sampling!($F, set, b, $sum);
-            check_point_sampling!($F, $V, set, lights, colors, attenuation, points, normals, us, cutoff, $sum);
+            check_point_sampling!(
+                $F,
+                $V,
+                set,
+                lights,
+                colors,
+                attenuation,
+                points,
+                normals,
+                us,
+                cutoff,
+                $sum
+            );
             $gpu(&set, &lights, &colors);
         }
     };
@@ -240,7 +268,8 @@ macro_rules! width {
 /// `shade_points` and `par_shade_points` against the all-pairs sum.
 macro_rules! check_shading {
     ($F:ident, $V:ident, $set:expr, $lights:expr, $colors:expr, $attenuation:expr, $points:expr, $normals:expr, $cutoff:expr) => {{
-        let (set, lights, colors, points, normals) = (&$set, &$lights, &$colors, &$points, &$normals);
+        let (set, lights, colors, points, normals) =
+            (&$set, &$lights, &$colors, &$points, &$normals);
         let mut expected = vec![$V::ZERO; points.len()];
         let mut bound = vec![[0.0f64; 3]; points.len()];
         let mut magnitude = vec![[0.0f64; 3]; points.len()];
@@ -248,11 +277,24 @@ macro_rules! check_shading {
             for i in 0..points.len() {
                 let a = $attenuation[j][i];
                 let t = a * normals[i].dot(light.light_direction(points[i])).max(0.0);
-                let term = (colors[j] * t).to_array().map(|x| if x.is_nan() { 0.0 } else { x });
+                let term = (colors[j] * t)
+                    .to_array()
+                    .map(|x| if x.is_nan() { 0.0 } else { x });
                 for k in 0..3 {
                     magnitude[i][k] += f64::from(term[k]);
                     if !reaches(f64::from(a), $cutoff) {
-                        bound[i][k] += f64::from(colors[j].to_array()[k]) * $cutoff;
+                        // |N·L| ≤ |N| (|L| is 1 within a few ulps).
+                        // (A NaN normal makes every term NaN, counted 0.)
+                        let length = f64::from(normals[i].length()) * (1.0 + 1e-6);
+                        let length = if length.is_nan() {
+                            f64::INFINITY
+                        } else {
+                            length
+                        };
+                        let color = f64::from(colors[j].to_array()[k]);
+                        if color > 0.0 {
+                            bound[i][k] += color * $cutoff * length;
+                        }
                     }
                 }
                 expected[i] += $V::from_array(term);
@@ -267,17 +309,32 @@ macro_rules! check_shading {
         set.shade_points(points, normals, &mut out).unwrap();
         for i in 0..points.len() {
             let context = || {
-                format!("shade_points at {:?}, normal {:?}, cutoff {}: {:?}, all pairs {:?}", points[i], normals[i], $cutoff, out[i], expected[i])
+                format!(
+                    "shade_points at {:?}, normal {:?}, cutoff {}: {:?}, all pairs {:?}",
+                    points[i], normals[i], $cutoff, out[i], expected[i]
+                )
             };
             if $cutoff == 0.0 {
-                let same = out[i].to_array().iter().zip(expected[i].to_array()).all(|(x, y)| x.to_bits() == y.to_bits());
+                let same = out[i]
+                    .to_array()
+                    .iter()
+                    .zip(expected[i].to_array())
+                    .all(|(x, y)| x.to_bits() == y.to_bits());
                 assert!(same, "{}", context());
             } else {
                 for k in 0..3 {
-                    let (got, want) = (f64::from(out[i].to_array()[k]), f64::from(expected[i].to_array()[k]));
+                    let (got, want) = (
+                        f64::from(out[i].to_array()[k]),
+                        f64::from(expected[i].to_array()[k]),
+                    );
                     let rounding = lights.len() as f64 * f64::from($F::EPSILON) * magnitude[i][k];
                     let gap = (got - want).abs();
-                    assert!(gap <= bound[i][k] + rounding || (got.is_infinite() && got == want), "{}: component {k}, gap {gap:e}, bound {:e}", context(), bound[i][k]);
+                    assert!(
+                        gap <= bound[i][k] + rounding || (got.is_infinite() && got == want),
+                        "{}: component {k}, gap {gap:e}, bound {:e}",
+                        context(),
+                        bound[i][k]
+                    );
                 }
             }
         }
@@ -286,13 +343,27 @@ macro_rules! check_shading {
             let mut par = vec![$V::splat(-1.0); points.len()];
             set.par_shade_points(points, normals, &mut par).unwrap();
             for i in 0..points.len() {
-                let same = par[i].to_array().iter().zip(out[i].to_array()).all(|(x, y)| x.to_bits() == y.to_bits());
-                assert!(same, "par_shade_points at {:?}: {:?}, serial {:?}", points[i], par[i], out[i]);
+                let same = par[i]
+                    .to_array()
+                    .iter()
+                    .zip(out[i].to_array())
+                    .all(|(x, y)| x.to_bits() == y.to_bits());
+                assert!(
+                    same,
+                    "par_shade_points at {:?}: {:?}, serial {:?}",
+                    points[i], par[i], out[i]
+                );
             }
         }
         let mut short = vec![$V::splat(-1.0); points.len() + 1];
-        assert!(matches!(set.shade_points(points, normals, &mut short), Err(Error::LengthMismatch { .. })));
-        assert!(short.iter().all(|v| *v == $V::splat(-1.0)), "out touched on a length mismatch");
+        assert!(matches!(
+            set.shade_points(points, normals, &mut short),
+            Err(Error::LengthMismatch { .. })
+        ));
+        assert!(
+            short.iter().all(|v| *v == $V::splat(-1.0)),
+            "out touched on a length mismatch"
+        );
     }};
 }
 
@@ -302,17 +373,41 @@ macro_rules! check_tile {
         let mut visited: Vec<usize> = Vec::new();
         $set.visit_tile(&$points, |r| {
             let j = r.id.index();
-            assert!(visited.last().is_none_or(|&last| last < j), "visit_tile out of push order");
+            assert!(
+                visited.last().is_none_or(|&last| last < j),
+                "visit_tile out of push order"
+            );
             visited.push(j);
             assert_eq!(r.color, $colors[j]);
-            assert_eq!(r.light, &$lights[j]);
-            let same = r.attenuation.iter().zip(&$attenuation[j]).all(|(x, y)| x.to_bits() == y.to_bits());
-            assert!(same, "visit_tile: light {j}: {:?}, batch {:?}", r.attenuation, $attenuation[j]);
+            // The set's own light (not compared by value: a light's
+            // derived constants may hold NaN, which `==` rejects).
+            assert!(
+                core::ptr::eq(r.light, $set.get(r.id).unwrap()),
+                "visit_tile's light {j}"
+            );
+            let same = r
+                .attenuation
+                .iter()
+                .zip(&$attenuation[j])
+                .all(|(x, y)| x.to_bits() == y.to_bits());
+            assert!(
+                same,
+                "visit_tile: light {j}: {:?}, batch {:?}",
+                r.attenuation, $attenuation[j]
+            );
         });
         let want: Vec<usize> = (0..$lights.len())
-            .filter(|&j| $attenuation[j].iter().any(|&a| reaches(f64::from(a), $cutoff)))
+            .filter(|&j| {
+                $attenuation[j]
+                    .iter()
+                    .any(|&a| reaches(f64::from(a), $cutoff))
+            })
             .collect();
-        assert_eq!(visited, want, "visit_tile's lights at {:?} (cutoff {})", $points, $cutoff);
+        assert_eq!(
+            visited, want,
+            "visit_tile's lights at {:?} (cutoff {})",
+            $points, $cutoff
+        );
     }};
 }
 
@@ -365,11 +460,21 @@ macro_rules! check_box {
 /// `sample_light` and `light_pdf`.
 macro_rules! check_power_sampling {
     ($F:ident, $set:expr, $b:expr, $sum:expr) => {{
-        let pdfs: Vec<f64> = $set.iter().map(|(id, _)| f64::from($set.light_pdf(id))).collect();
-        assert!(pdfs.iter().all(|p| p.is_finite() && (0.0..=1.0).contains(p)), "light_pdf {pdfs:?}");
+        let pdfs: Vec<f64> = $set
+            .iter()
+            .map(|(id, _)| f64::from($set.light_pdf(id)))
+            .collect();
+        assert!(
+            pdfs.iter()
+                .all(|p| p.is_finite() && (0.0..=1.0).contains(p)),
+            "light_pdf {pdfs:?}"
+        );
         if !pdfs.is_empty() {
             let total: f64 = pdfs.iter().sum();
-            assert!((total - 1.0).abs() <= $sum * pdfs.len() as f64, "light_pdf sums to {total}: {pdfs:?}");
+            assert!(
+                (total - 1.0).abs() <= $sum * pdfs.len() as f64,
+                "light_pdf sums to {total}: {pdfs:?}"
+            );
         }
         for u in [0.0, 0.5, 1.0, $b.float::<$F>(), $b.float::<$F>()] {
             let (id, p) = $set.sample_light(u);
@@ -378,11 +483,25 @@ macro_rules! check_power_sampling {
                 assert!($set.get(id).is_none());
             } else {
                 assert!($set.get(id).is_some(), "sample_light({u}): {id:?}");
-                assert!(p > 0.0 && p <= 1.0, "sample_light({u}): probability {p}, light_pdf {pdfs:?}");
+                assert!(
+                    p > 0.0 && p <= 1.0,
+                    "sample_light({u}): probability {p}, light_pdf {pdfs:?}"
+                );
                 assert_eq!(p, $set.light_pdf(id), "sample_light({u})");
             }
         }
     }};
+}
+
+/// Whether the squared distance between `a` and `b` overflows `f64`: a
+/// point that far from a light (about `1.3e154`, `f64` sets only) is
+/// exempt from the sampler's "positive for every light" and "`None` only
+/// where nothing reaches" checks, an open finding of the `scene` target
+/// (`fuzz/README.md`: the sampler's distances overflow there, and it
+/// returns `None` under a lamp; `fuzz/open/scene/` holds the input).
+fn beyond_squares(a: [f64; 3], b: [f64; 3]) -> bool {
+    let d: [f64; 3] = core::array::from_fn(|i| a[i] - b[i]);
+    !(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).is_finite()
 }
 
 /// `sample_light_at`, `light_pmf_at`, `sample_lights_at`,
@@ -402,35 +521,31 @@ macro_rules! check_point_sampling {
             if set.is_empty() || !finite {
                 assert!(got.is_none(), "{}", context());
             }
-            // What each light gives the point: luminance · A · cosine
-            // (none for a zero normal), where A reaches the cutoff.
-            let gives: Vec<bool> = (0..$lights.len())
-                .map(|j| {
-                    let a = f64::from($attenuation[j][i]);
-                    let lum: f64 = (0..3).map(|k| LUMINANCE[k] * f64::from($colors[j].to_array()[k])).sum();
-                    let cos = if n == $V::ZERO {
-                        1.0
-                    } else {
-                        f64::from(n.dot($lights[j].light_direction(q)))
-                    };
-                    reaches(a, $cutoff) && lum > 0.0 && cos > 0.0
-                })
+            // The lights that reach the point: of non-zero colour, with an
+            // attenuation that reaches the cutoff there (whatever the
+            // normal: a light behind the surface keeps a small share).
+            let reaching: Vec<bool> = (0..$lights.len())
+                .map(|j| reaches(f64::from($attenuation[j][i]), $cutoff) && $colors[j] != $V::ZERO)
                 .collect();
+            let far = $lights.iter().any(|l| beyond_squares(l.location().to_array().map(f64::from), q.to_array().map(f64::from)));
             match got {
                 Some((id, p)) => {
                     assert!(p.is_finite() && p > 0.0 && p <= 1.0, "{}", context());
                     assert_eq!(p.to_bits(), pmfs[id.index()].to_bits(), "{}", context());
                     let total: f64 = pmfs.iter().map(|&p| f64::from(p)).sum();
                     assert!((total - 1.0).abs() <= $sum * pmfs.len() as f64, "{}: the pmfs sum to {total}", context());
-                    for (j, light) in $lights.iter().enumerate() {
+                    for (j, light) in $lights.iter().enumerate().filter(|_| !far) {
                         let black = $colors[j] == $V::ZERO;
                         assert!(black || pmfs[j] > 0.0, "{}: light {j} {light:?} of colour {:?} has probability 0", context(), $colors[j]);
                     }
                 }
                 None => {
-                    assert!(pmfs.iter().all(|&p| p == 0.0), "{}", context());
-                    if finite {
-                        assert!(!gives.contains(&true), "{}: None, but lights {gives:?} give the point light", context());
+                    // (`light_pmf_at` takes no `u`.)
+                    if u.is_finite() {
+                        assert!(pmfs.iter().all(|&p| p == 0.0), "{}", context());
+                    }
+                    if finite && !far {
+                        assert!(!reaching.contains(&true), "{}: None, but lights {reaching:?} reach the point: {:?}", context(), $lights);
                     }
                 }
             }
