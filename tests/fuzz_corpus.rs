@@ -8,19 +8,21 @@
 //! the file too. Replay one input with
 //! `cargo +nightly fuzz run <target> <file>` from `fuzz/`'s parent.
 
+// The references each load `tests/common/rng.rs` and `vector.rs` as
+// their own modules, as they do in the other test targets.
+#![allow(clippy::duplicate_mod)]
+
 mod common;
-#[allow(dead_code, unused_imports)]
-#[path = "common/compat.rs"]
-mod compat_ref;
-#[allow(dead_code, unused_imports)]
-#[path = "common/emission.rs"]
-mod emission_ref;
-#[allow(dead_code)]
-#[path = "common/fade.rs"]
-mod fade;
-#[allow(dead_code)]
 #[path = "common/sweep.rs"]
 mod sweep;
+#[path = "common/fade.rs"]
+mod fade;
+#[allow(unused_imports)]
+#[path = "common/emission.rs"]
+mod emission_ref;
+#[allow(unused_imports)]
+#[path = "common/compat.rs"]
+mod compat_ref;
 #[macro_use]
 #[path = "common/compat_types.rs"]
 mod compat_types;

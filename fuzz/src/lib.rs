@@ -3,6 +3,10 @@
 //! `tests/fuzz_corpus.rs`). Each target in `fuzz_targets/` is one call of
 //! a `checks::…::check`.
 
+// The references each load `tests/common/rng.rs` and `vector.rs` as
+// their own modules, as they do in the test targets.
+#![allow(clippy::duplicate_mod)]
+
 #[path = "../../tests/common/mod.rs"]
 pub mod common;
 

@@ -29,8 +29,11 @@ pub mod light;
 pub mod lights;
 pub mod scene;
 
+/// A target's body: panics where the input shows a broken promise.
+pub type Check = fn(&[u8]);
+
 /// Every target's name and body, in the order of the table above.
-pub const TARGETS: [(&str, fn(&[u8])); 5] = [
+pub const TARGETS: [(&str, Check); 5] = [
     ("evaluate", evaluate::check),
     ("lights", lights::check),
     ("emission", emission::check),
