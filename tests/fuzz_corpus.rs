@@ -13,16 +13,16 @@
 #![allow(clippy::duplicate_mod)]
 
 mod common;
-#[path = "common/sweep.rs"]
-mod sweep;
-#[path = "common/fade.rs"]
-mod fade;
-#[allow(unused_imports)]
-#[path = "common/emission.rs"]
-mod emission_ref;
 #[allow(unused_imports)]
 #[path = "common/compat.rs"]
 mod compat_ref;
+#[allow(unused_imports)]
+#[path = "common/emission.rs"]
+mod emission_ref;
+#[path = "common/fade.rs"]
+mod fade;
+#[path = "common/sweep.rs"]
+mod sweep;
 #[macro_use]
 #[path = "common/compat_types.rs"]
 mod compat_types;
