@@ -168,7 +168,7 @@ macro_rules! width {
                         } else {
                             0.0
                         };
-                        let tol = $rel * pdf.max(at) + spread * (1.0 + $rel);
+                        let tol = ($rel + PROFILE_REL) * pdf.max(at) + spread * (1.0 + $rel);
                         assert!(
                             (pdf - at).abs() <= tol,
                             "{}: emission_pdf {at}, tolerance {tol}",
@@ -296,13 +296,21 @@ fn check_disc(
     } else {
         0.0
     };
-    let tol = rel * pdf.max(at) + spread * (1.0 + rel);
+    let tol = (rel + PROFILE_REL) * pdf.max(at) + spread * (1.0 + rel);
     assert!(
         (pdf - at).abs() <= tol,
         "{}: emission_pdf_at {at}, tolerance {tol}",
         context()
     );
 }
+
+/// How far the crate's density and the reference's profile may differ,
+/// relative, besides the rounding of the ray: the spread is measured on
+/// the reference, and next to a jump (the 90° cut, where the rounded
+/// direction may land on the dark side) the tolerance is the whole
+/// reference value, which the crate's band formula exceeds by up to about
+/// `2e-10` there (`fuzz/crashes/emission/`).
+const PROFILE_REL: f64 = 1e-9;
 
 /// The relative rounding of one `f32` step, with room for a few.
 const REL_F32: f64 = 4.0 / (1u64 << 24) as f64;
