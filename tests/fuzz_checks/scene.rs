@@ -285,7 +285,7 @@ macro_rules! check_shading {
                     if !reaches(f64::from(a), $cutoff) {
                         // |N·L| ≤ |N| (|L| is 1 within a few ulps).
                         // (A NaN normal makes every term NaN, counted 0.)
-                        let length = f64::from(normals[i].length()) * (1.0 + 1e-6);
+                        let length = length(normals[i].to_array().map(f64::from)) * (1.0 + 1e-6);
                         let length = if length.is_nan() {
                             f64::INFINITY
                         } else {
@@ -331,9 +331,11 @@ macro_rules! check_shading {
                     let gap = (got - want).abs();
                     assert!(
                         gap <= bound[i][k] + rounding || (got.is_infinite() && got == want),
-                        "{}: component {k}, gap {gap:e}, bound {:e}",
+                        "{}: component {k}, gap {gap:e}, bound {:e}; lights {:?}, colours {:?}",
                         context(),
-                        bound[i][k]
+                        bound[i][k],
+                        lights,
+                        colors
                     );
                 }
             }
@@ -491,6 +493,17 @@ macro_rules! check_power_sampling {
             }
         }
     }};
+}
+
+/// `|v|` in `f64`, scaled so that the squares neither overflow nor
+/// underflow.
+fn length(v: [f64; 3]) -> f64 {
+    let largest = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    let s = v.map(|c| c / largest);
+    largest * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt()
 }
 
 /// Whether the squared distance between `a` and `b` overflows `f64`: a
