@@ -1,7 +1,8 @@
 //! The `compat` target: any of the eleven renderer profiles of
 //! `spotlight::compat`, `f32` or `f64`, with any parameters, either tier
 //! and any kernel this CPU runs, evaluated at any points; now and then
-//! (one input in 256) fitted to and from POV-Ray with `from_pov` and
+//! (the inputs whose byte sum is [`FIT_SUM`], one in 256) fitted to and
+//! from POV-Ray with `from_pov` and
 //! `to_pov`, which take a fraction of a second each; and `FadeMatch` of
 //! any two floats.
 //!
@@ -23,7 +24,7 @@
 //!   keeping the exponent, with no NaN.
 //!
 //! Input: a flags byte (bit 0: `f64`; bit 1: the fast tier; bits 2-5: the
-//! kernel), a profile byte, a fit byte (255: fit), location, point_at,
+//! kernel), a profile byte, location, point_at,
 //! four parameters (the profile takes the first two to four), a byte
 //! giving glTF's range or none, then a point count and the points.
 
@@ -37,14 +38,18 @@ use spotlight::{Accuracy, Attenuation, DSpotLight, Error, Kernel, SpotLight};
 
 /// The most points an input gives (before the near ones and the location).
 const MAX_POINTS: usize = 32;
-/// The fit byte's value that asks for a fit.
-const FIT: u8 = 255;
+/// The wrapping byte sum of the inputs that are also fitted: one input in
+/// 256, on a property of the whole input that libFuzzer's comparison
+/// tracing cannot steer towards (as it did a byte of its own, spending
+/// most of a campaign on fits, at 60 inputs a second).
+const FIT_SUM: u8 = 0xA5;
 /// How far from 1 a light direction's length may be.
 const UNIT_F32: f64 = 2e-6;
 const UNIT_F64: f64 = 4e-15;
 
 /// The target's body: see the module documentation.
 pub fn check(data: &[u8]) {
+    let fit = data.iter().fold(0u8, |sum, &x| sum.wrapping_add(x)) == FIT_SUM;
     let mut b = Bytes::new(data);
     let flags = b.byte();
     let accuracy = if flags & 2 == 0 {
@@ -55,9 +60,9 @@ pub fn check(data: &[u8]) {
     let kernels: Vec<Kernel> = Kernel::supported().collect();
     let kernel = kernels[usize::from(flags >> 2) % kernels.len()];
     if flags & 1 == 0 {
-        check_f32(&mut b, accuracy, kernel);
+        check_f32(&mut b, accuracy, kernel, fit);
     } else {
-        check_f64(&mut b, accuracy, kernel);
+        check_f64(&mut b, accuracy, kernel, fit);
     }
 }
 
@@ -396,9 +401,8 @@ compat_types!(par_light!());
 
 macro_rules! width {
     ($name:ident, $F:ident, $V:ident, $Pov:ident, $tier:ident, $unit:expr, $($T:ident),*) => {
-        fn $name(b: &mut Bytes, accuracy: Accuracy, kernel: Kernel) {
+        fn $name(b: &mut Bytes, accuracy: Accuracy, kernel: Kernel, fit: bool) {
             let profile = b.below(11);
-            let fit = b.byte() == FIT;
             let location = b.point::<$F>();
             let point_at = b.point::<$F>();
             let floats: [f64; 4] = core::array::from_fn(|_| b.wide::<$F>());
