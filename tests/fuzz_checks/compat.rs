@@ -189,7 +189,6 @@ fn check_error(e: &Error, location: [f64; 3], point_at: [f64; 3], named: &[(&'st
         )
         .collect();
     let all: Vec<(&'static str, f64)> = positions.iter().chain(named).copied().collect();
-    let non_finite = all.iter().any(|(_, v)| !v.is_finite());
     let context = || format!("{e:?} for {all:?}");
     match *e {
         Error::NonFinite { parameter, value } => {
@@ -202,8 +201,9 @@ fn check_error(e: &Error, location: [f64; 3], point_at: [f64; 3], named: &[(&'st
             );
         }
         Error::NoAxis { point } => {
+            let placed = location.iter().chain(&point_at).all(|c| c.is_finite());
             assert!(
-                !non_finite && location == point_at && point == location,
+                placed && location == point_at && point == location,
                 "{}",
                 context()
             );

@@ -31,7 +31,7 @@ use std::f64::consts::{PI, TAU};
 
 use super::bytes::Bytes;
 use super::light::{moderate, Kind, Params};
-use crate::emission_ref::{angle_between, CylProfile, SpotProfile};
+use crate::emission_ref::{angle_between, angle_versine, CylProfile, SpotProfile};
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{DEmission, DLight, Emission, Error, Light};
 
@@ -163,8 +163,13 @@ macro_rules! width {
                             context()
                         );
                         let at = f64::from(l.emission_pdf(e.direction));
+                        // The profile's whole range over the rounding: the
+                        // ray's pdf and the density at the rounded direction
+                        // may lie at either end of it.
+                        let at_angle = |t: f64| profile.at(angle_versine(t.clamp(0.0, PI)));
                         let spread = if power > 0.0 {
-                            profile.spread(theta, slack) / f64::from(power)
+                            (at_angle(theta - slack) - at_angle(theta + slack)).abs()
+                                / f64::from(power)
                         } else {
                             0.0
                         };
@@ -291,8 +296,9 @@ fn check_disc(
     let dx = (rounding / p.falloff + 4.0 * rel * x).min(f64::MAX);
     assert!(x <= 1.0 + dx, "{}: ρ/falloff {x}", context());
     let profile = CylProfile::new(p.radius, p.falloff, p.tightness);
+    // The profile's whole range over the rounding (see the spot's).
     let spread = if power > 0.0 {
-        profile.spread(x, dx) / power
+        (profile.at((x - dx).max(0.0)) - profile.at(x + dx)).abs() / power
     } else {
         0.0
     };

@@ -293,7 +293,7 @@ macro_rules! check_shading {
                         };
                         let color = f64::from(colors[j].to_array()[k]);
                         if color > 0.0 {
-                            bound[i][k] += color * $cutoff * length;
+                            bound[i][k] += color * ($cutoff * length);
                         }
                     }
                 }
@@ -327,7 +327,10 @@ macro_rules! check_shading {
                         f64::from(out[i].to_array()[k]),
                         f64::from(expected[i].to_array()[k]),
                     );
-                    let rounding = lights.len() as f64 * f64::from($F::EPSILON) * magnitude[i][k];
+                    // The partial sums' rounding, and the subnormal range
+                    // where a product's rounding is absolute.
+                    let rounding = lights.len() as f64
+                        * (f64::from($F::EPSILON) * magnitude[i][k] + f64::from($F::MIN_POSITIVE));
                     let gap = (got - want).abs();
                     assert!(
                         gap <= bound[i][k] + rounding || (got.is_infinite() && got == want),
