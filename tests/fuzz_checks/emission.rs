@@ -197,7 +197,7 @@ macro_rules! width {
                                 pdf,
                                 f64::from(l.emission_pdf_at(e.origin)),
                                 f64::from(power),
-                                $rel,
+                                ($rel, f64::from($F::from_bits(1))),
                                 &context,
                             );
                         }
@@ -262,7 +262,7 @@ fn check_disc(
     pdf: f64,
     at: f64,
     power: f64,
-    rel: f64,
+    (rel, tiny): (f64, f64),
     context: &dyn Fn() -> String,
 ) {
     let largest = origin
@@ -286,7 +286,9 @@ fn check_disc(
         d[0] * a[1] - d[1] * a[0],
     ];
     let rho = scale * (cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]).sqrt();
-    let rounding = 4.0 * rel * largest;
+    // Relative to the largest coordinate, but at least a few of the
+    // type's smallest subnormals (the spacing there is absolute).
+    let rounding = 4.0 * (rel * largest + tiny);
     assert!(
         k.abs() <= rounding + 4.0 * rel * rho,
         "{}: {k} off the disc",
