@@ -400,14 +400,17 @@ fn distances_past_the_square_root_of_f64_max() {
 fn a_subnormal_colour_keeps_a_positive_probability() {
     use spotlight::glam::DVec3;
     use spotlight::{DLightSet, DPointLight};
-    let mut set = DLightSet::new();
-    set.push(DPointLight::new(DVec3::Z).unwrap(), DVec3::ONE)
-        .unwrap();
-    let dim = set
-        .push(DPointLight::new(DVec3::X).unwrap(), DVec3::splat(1e-310))
-        .unwrap();
-    let p = set.light_pmf_at(DVec3::ZERO, DVec3::Z, dim);
-    assert!(p > 0.0, "{p}");
-    let (_, q) = set.sample_light_at(DVec3::ZERO, DVec3::Z, 1.0).unwrap();
-    assert!(q > 0.0);
+    // The second pair's ratio, 3e-325, is below the smallest f64.
+    for (bright, dim) in [(1.0, 1e-310), (1081344.0, 3.2e-319)] {
+        let mut set = DLightSet::new();
+        let bright = DVec3::splat(bright);
+        set.push(DPointLight::new(DVec3::Z).unwrap(), bright)
+            .unwrap();
+        let dim = DVec3::new(dim, 0.0, 0.0);
+        let dim = set.push(DPointLight::new(DVec3::X).unwrap(), dim).unwrap();
+        let p = set.light_pmf_at(DVec3::ZERO, DVec3::Z, dim);
+        assert!(p > 0.0, "{p}");
+        let (_, q) = set.sample_light_at(DVec3::ZERO, DVec3::Z, 1.0).unwrap();
+        assert!(q > 0.0);
+    }
 }

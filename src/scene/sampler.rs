@@ -454,12 +454,17 @@ impl Shading {
         if !point.iter().chain(&n).all(|c| c.is_finite()) {
             return None;
         }
-        // Scaled to its largest component first, so that neither a huge
-        // nor a tiny normal overflows or underflows on the way.
-        let largest = n.iter().fold(0.0, |m: f64, c| m.max(c.abs()));
-        let n = n.map(|c| c / largest);
-        let len = dot(n, n).sqrt();
-        let normal = (largest > 0.0).then(|| n.map(|c| c / len));
+        // Scaled by its largest component first, so that a normal of any
+        // length normalises: `|n|²` alone overflows from about `1e154` (the
+        // unit normal was then 0, and every light looked dark) and
+        // underflows below `1e-162` (the point was then taken for one in
+        // a volume, lit from behind too).
+        let largest = n.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+        let normal = (largest > 0.0).then(|| {
+            let n = n.map(|c| c / largest);
+            let len = dot(n, n).sqrt();
+            n.map(|c| c / len)
+        });
         Some(Shading { point, normal })
     }
 }
@@ -698,7 +703,8 @@ impl Sampler {
 
 /// Each colour's Rec. 709 luminance over a power of two near the largest
 /// component of them all, so that no sum of them overflows (colours near
-/// `f64::MAX`) and the floors of dim sets stay normal numbers.
+/// `f64::MAX`) and the floors of dim sets stay normal numbers; never 0
+/// for a colour that is not black.
 fn relative_luminances<F: Real>(colors: &[[F; 3]]) -> Vec<f64> {
     let largest = colors
         .iter()
@@ -707,7 +713,16 @@ fn relative_luminances<F: Real>(colors: &[[F; 3]]) -> Vec<f64> {
     let (_, e) = libm::frexp(largest);
     colors
         .iter()
-        .map(|c| luminance(c.map(|c| libm::scalbn(c.to_f64(), -e))))
+        .map(|c| {
+            let y = luminance(c.map(|c| libm::scalbn(c.to_f64(), -e)));
+            // A colour below 2^-1074 of the brightest still counts.
+            let lit = c.iter().any(|&c| c > F::ZERO);
+            if lit {
+                y.max(f64::from_bits(1))
+            } else {
+                y
+            }
+        })
         .collect()
 }
 
