@@ -36,9 +36,12 @@
 //! whose lights all weigh 0 while another light could give light: every
 //! light of non-zero colour has a positive probability at every point
 //! the root's reach holds, and the bounds put almost all of it where
-//! lights can reach. All of this is in `f64`, whatever the set's type; a
-//! probability that is positive in `f64` stays positive when rounded to
-//! `f32` (the smallest normal `f32` at least).
+//! lights can reach. All of this is in `f64`, whatever the set's type,
+//! on luminances scaled to the brightest colour (never 0 for a colour
+//! that is not black), with floors that never underflow to 0 and
+//! distances scaled where their squares would overflow; a probability
+//! that is positive in `f64` stays positive when rounded to `f32` (the
+//! smallest normal `f32` at least).
 
 use std::vec::Vec;
 
