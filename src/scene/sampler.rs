@@ -668,7 +668,22 @@ impl Sampler {
             }
         }
         let first = self.nodes[at as usize].first as usize;
-        Some((self.order[first + pick], prob * (w[pick] / total)))
+        let id = self.order[first + pick];
+        Some((id, self.path_probability(id, prob, w[pick] / total)))
+    }
+
+    /// The probability of light `id` from its path's and its leaf's: never
+    /// 0 for a light of non-zero colour, where the product underflows (a
+    /// colour below `2^-1074` of the brightest's share; the smallest
+    /// positive `f64` then, in [`sample`](Self::sample) and
+    /// [`pmf`](Self::pmf) alike).
+    fn path_probability(&self, id: u32, path: f64, leaf: f64) -> f64 {
+        let p = path * leaf;
+        if p == 0.0 && self.luminance[id as usize] > 0.0 {
+            f64::from_bits(1)
+        } else {
+            p
+        }
     }
 
     /// The probability that [`sample`](Self::sample) picks light `id` at
@@ -700,7 +715,7 @@ impl Sampler {
             .iter()
             .position(|&i| i as usize == id)
             .expect("a light is in its leaf");
-        prob * (w[j] / total)
+        self.path_probability(id as u32, prob, w[j] / total)
     }
 }
 
