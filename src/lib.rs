@@ -151,6 +151,7 @@ pub use batch::Kernel;
 pub use curves::smoothstep;
 pub use emission::{DEmission, Emission};
 pub use error::Error;
+pub use lights::area::{AreaLight, AreaSource, DEFAULT_ADAPTIVE, MAX_AREA_SIZE};
 pub use lights::attenuation::Attenuation;
 pub use lights::cylinder::{
     CylinderLight, CylinderLightBuilder, DCylinderLight, DCylinderLightBuilder,

@@ -3,6 +3,7 @@
 //! holds a model (`crate::models`) that the batch engine evaluates.
 #![forbid(unsafe_code)]
 
+pub(crate) mod area;
 pub(crate) mod attenuation;
 pub(crate) mod cylinder;
 pub(crate) mod point;
