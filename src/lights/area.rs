@@ -62,6 +62,8 @@ mod sealed {
         fn centre(&self) -> [f64; 3];
         /// How the lightlets differ from the light.
         fn lightlets(&self) -> Lightlets;
+        /// The light moved to `location` (for [`Lightlets::Moved`]).
+        fn moved_to(&self, location: [f64; 3]) -> Self;
         /// A point as an array.
         fn xyz(point: Self::Point) -> [Self::Real; 3];
         /// An array as a point.
@@ -85,6 +87,9 @@ macro_rules! located_source {
             fn lightlets(&self) -> Lightlets {
                 Lightlets::Moved
             }
+            fn moved_to(&self, location: [f64; 3]) -> Self {
+                crate::$Light::moved_to(self, location)
+            }
             fn xyz(point: glam::$V) -> [Self::Real; 3] {
                 point.to_array()
             }
@@ -102,6 +107,10 @@ macro_rules! cylinder_source {
         impl Sealed for crate::$Light {
             fn centre(&self) -> [f64; 3] {
                 self.location().to_array().map(f64::from)
+            }
+            fn moved_to(&self, _: [f64; 3]) -> Self {
+                // Never asked: a cylinder's lightlets keep its cylinder.
+                *self
             }
             fn lightlets(&self) -> Lightlets {
                 Lightlets::Cylinder {
@@ -417,50 +426,61 @@ impl<L: AreaSource> AreaLight<L> {
     /// towards it for `N·L`.
     fn lightlet_at(
         &self,
-        point: [f64; 3],
+        point: L::Point,
         axes: &Axes,
         u: usize,
         v: usize,
         jitter: [f64; 2],
     ) -> (L::Real, [f64; 3]) {
         let o = self.offset(axes, u, v, jitter);
-        let moved = self.moved_point(point, o);
-        let a = self.light.intensity(L::point(moved));
-        let towards = match self.lightlets {
-            Lightlets::Moved => {
-                L::xyz(self.light.light_direction(L::point(moved))).map(Real::to_f64)
-            }
-            Lightlets::Cylinder { point_at, .. } => {
-                let lightlet = [0, 1, 2].map(|i| self.centre[i] + o[i]);
-                crate::models::vector::unit_direction(point_at, lightlet).unwrap_or([0.0; 3])
-            }
-        };
-        (a, towards)
-    }
-
-    /// The point at which the light itself gives lightlet `o`'s
-    /// attenuation at `point` (see the module documentation).
-    fn moved_point(&self, point: [f64; 3], o: [f64; 3]) -> [L::Real; 3] {
+        let lightlet = self.position(o);
         match self.lightlets {
             Lightlets::Moved => {
-                let p = L::xyz(L::point(point.map(L::Real::from_f64)));
-                let o = o.map(L::Real::from_f64);
-                [0, 1, 2].map(|i| p[i] - o[i])
+                let moved = self.light.moved_to(lightlet);
+                let towards = L::xyz(moved.light_direction(point)).map(Real::to_f64);
+                (moved.intensity(point), towards)
             }
-            Lightlets::Cylinder { faded: false, .. } => point.map(L::Real::from_f64),
-            Lightlets::Cylinder {
-                point_at,
-                axis,
-                faded: true,
-            } => {
-                let lightlet = [0, 1, 2].map(|i| self.centre[i] + o[i]);
-                let along =
-                    crate::models::vector::unit_direction(lightlet, point_at).unwrap_or(axis);
-                let depth = dot(sub(point, lightlet), along);
-                let k = dot(sub(point, self.centre), axis);
-                [0, 1, 2].map(|i| L::Real::from_f64(point[i] + (depth - k) * axis[i]))
+            Lightlets::Cylinder { point_at, .. } => {
+                let towards =
+                    crate::models::vector::unit_direction(point_at, lightlet).unwrap_or([0.0; 3]);
+                (self.cylinder_lightlet(point, lightlet), towards)
             }
         }
+    }
+
+    /// The position of the lightlet at offset `o`.
+    fn position(&self, o: [f64; 3]) -> [f64; 3] {
+        [0, 1, 2].map(|i| self.centre[i] + o[i])
+    }
+
+    /// The attenuation at `point` of the lightlet at offset `o`.
+    fn lightlet_attenuation(&self, point: L::Point, o: [f64; 3]) -> L::Real {
+        let lightlet = self.position(o);
+        match self.lightlets {
+            Lightlets::Moved => self.light.moved_to(lightlet).intensity(point),
+            Lightlets::Cylinder { .. } => self.cylinder_lightlet(point, lightlet),
+        }
+    }
+
+    /// A cylinder lightlet at `lightlet`: the centre's cylinder, with the
+    /// fade distance measured from the lightlet along the direction from
+    /// it to `point_at`, which the light itself gives at `point` moved
+    /// along the axis by the difference.
+    fn cylinder_lightlet(&self, point: L::Point, lightlet: [f64; 3]) -> L::Real {
+        let Lightlets::Cylinder {
+            point_at,
+            axis,
+            faded: true,
+        } = self.lightlets
+        else {
+            return self.light.intensity(point);
+        };
+        let x = L::xyz(point).map(Real::to_f64);
+        let along = crate::models::vector::unit_direction(lightlet, point_at).unwrap_or(axis);
+        let depth = dot(sub(x, lightlet), along);
+        let k = dot(sub(x, self.centre), axis);
+        let moved = [0, 1, 2].map(|i| L::Real::from_f64(x[i] + (depth - k) * axis[i]));
+        self.light.intensity(L::point(moved))
     }
 
     /// Calls `f(u, v)` for every lightlet in POV-Ray's order (`v` outer).
@@ -496,7 +516,7 @@ impl<L: AreaSource> AreaLight<L> {
         let mut sum = L::Real::ZERO;
         self.each_lightlet(|u, v| {
             let o = self.offset(&axes, u, v, jitter(u, v).map(Real::to_f64));
-            sum = sum + self.light.intensity(L::point(self.moved_point(p, o)));
+            sum = sum + self.lightlet_attenuation(point, o);
         });
         sum / self.count()
     }
@@ -507,10 +527,11 @@ impl<L: AreaSource> AreaLight<L> {
     }
 
     /// [`intensity`](Self::intensity) for points given as
-    /// structure-of-arrays, written to `out`: with `area_illumination`,
-    /// each lightlet runs on the light's batch kernel over the points
-    /// moved by its offset, in blocks on the stack (no allocation). The
-    /// same values as [`intensity`](Self::intensity), bit for bit.
+    /// structure-of-arrays, written to `out`. With `area_illumination`
+    /// (and without `orient`, whose grid turns from point to point), each
+    /// lightlet is the light moved to its position and runs on the light's
+    /// batch kernel, over blocks of the points; no allocation. The same
+    /// values as [`intensity`](Self::intensity), bit for bit.
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] if the four slices differ in length;
@@ -523,48 +544,38 @@ impl<L: AreaSource> AreaLight<L> {
         out: &mut [L::Real],
     ) -> Result<(), Error> {
         batch_lengths(xs, ys, zs, out)?;
-        let fixed_offsets = !self.orient && self.lightlets == Lightlets::Moved;
         if !self.area_illumination {
             return self.light.intensity_batch(xs, ys, zs, out);
         }
-        if !fixed_offsets {
+        if self.orient || self.lightlets != Lightlets::Moved {
             for (i, o) in out.iter_mut().enumerate() {
                 *o = self.intensity(L::point([xs[i], ys[i], zs[i]]));
             }
             return Ok(());
         }
-        const BLOCK: usize = 256;
-        let zero = L::Real::ZERO;
-        let mut moved = [[zero; BLOCK]; 3];
-        let mut one = [zero; BLOCK];
+        // Blocks small enough that a lightlet's output stays in L1 while
+        // it is added, large enough that moving the light is nothing.
+        const BLOCK: usize = 1024;
+        let mut one = [L::Real::ZERO; BLOCK];
         let axes = self.axes_at([0.0; 3]);
-        let start = (0..xs.len()).step_by(BLOCK);
-        for begin in start {
+        let count = self.count();
+        for begin in (0..xs.len()).step_by(BLOCK) {
             let end = (begin + BLOCK).min(xs.len());
-            let n = end - begin;
-            let sum = &mut out[begin..end];
-            sum.fill(zero);
-            let mut result = Ok(());
-            self.each_lightlet(|u, v| {
-                let o = self.offset(&axes, u, v, [0.0; 2]).map(L::Real::from_f64);
-                for (axis, coords) in [xs, ys, zs].into_iter().enumerate() {
-                    for (m, &c) in moved[axis][..n].iter_mut().zip(&coords[begin..end]) {
-                        *m = c - o[axis];
+            let (x, y, z) = (&xs[begin..end], &ys[begin..end], &zs[begin..end]);
+            let (sum, one) = (&mut out[begin..end], &mut one[..end - begin]);
+            sum.fill(L::Real::ZERO);
+            // POV-Ray's order, as in `intensity`.
+            for v in 0..self.size2 as usize {
+                for u in 0..self.size1 as usize {
+                    let lightlet = self.position(self.offset(&axes, u, v, [0.0; 2]));
+                    self.light
+                        .moved_to(lightlet)
+                        .intensity_batch(x, y, z, one)?;
+                    for (s, &a) in sum.iter_mut().zip(one.iter()) {
+                        *s = *s + a;
                     }
                 }
-                let [mx, my, mz] = &moved;
-                result = result.and(self.light.intensity_batch(
-                    &mx[..n],
-                    &my[..n],
-                    &mz[..n],
-                    &mut one[..n],
-                ));
-                for (s, &a) in sum.iter_mut().zip(&one[..n]) {
-                    *s = *s + a;
-                }
-            });
-            result?;
-            let count = self.count();
+            }
             for s in sum.iter_mut() {
                 *s = *s / count;
             }
@@ -627,11 +638,10 @@ impl<L: AreaSource> AreaLight<L> {
             let towards = L::xyz(self.light.light_direction(point)).map(Real::to_f64);
             return L::Real::from_f64(lit(self.light.intensity(point), towards));
         }
-        let p = L::xyz(point).map(Real::to_f64);
-        let axes = self.axes_at(p);
+        let axes = self.axes_at(L::xyz(point).map(Real::to_f64));
         let mut sum = 0.0;
         self.each_lightlet(|u, v| {
-            let (a, towards) = self.lightlet_at(p, &axes, u, v, jitter(u, v).map(Real::to_f64));
+            let (a, towards) = self.lightlet_at(point, &axes, u, v, jitter(u, v).map(Real::to_f64));
             sum += lit(a, towards);
         });
         L::Real::from_f64(sum / self.lightlet_count() as f64)

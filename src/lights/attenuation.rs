@@ -257,6 +257,23 @@ macro_rules! light_methods {
             }
         }
 
+        impl $Light {
+            /// The same light moved to `location`, its axis, profile and
+            /// fade kept: a lightlet of an [`AreaLight`](crate::AreaLight).
+            #[allow(dead_code)] // cylinder lightlets keep the centre's cylinder
+            pub(crate) fn moved_to(&self, location: [f64; 3]) -> Self {
+                use crate::real::Real;
+                // Rounded once to the light's type, and the robust path
+                // given the same location as the kernels.
+                let rounded = location.map(<$F>::from_f64);
+                let mut light = *self;
+                light.model.location = rounded;
+                light.exact.location = rounded.map(<$F>::to_f64);
+                light.given.location = glam::$V::from_array(rounded);
+                light
+            }
+        }
+
         crate::lights::attenuation::evaluation_methods!($Light, $F, $V);
     };
 }
