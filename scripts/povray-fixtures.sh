@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
-# Re-render the POV-Ray conformance fixtures in tests/fixtures/povray/.
+# Re-render the POV-Ray conformance fixtures: the single-light family in
+# tests/fixtures/povray/ and the area-light family (area lights, parallel
+# lights, soft shadows) in tests/fixtures/povray/area/.
 #
 # Needs POV-Ray 3.7 (`povray` on PATH, or POVRAY=/path/to/povray) and
 # python3 (standard library only). Each case is one small orthographic render
 # of a single light over a white plane; scripts/povray_fixtures.py holds the
-# case list, the scene template and the pixel-to-point mapping, and the
-# format is described in tests/fixtures/povray/README.md.
+# single-light case list, the scene template and the pixel-to-point mapping,
+# scripts/povray_area_fixtures.py the area family. The formats are described
+# in tests/fixtures/povray/README.md and tests/fixtures/povray/area/README.md.
 #
-#   scripts/povray-fixtures.sh            # all cases
-#   scripts/povray-fixtures.sh narrow     # only cases whose name contains "narrow"
+#   scripts/povray-fixtures.sh            # both families, all cases
+#   scripts/povray-fixtures.sh area       # the whole area family only
+#   scripts/povray-fixtures.sh narrow     # only cases (of either family) whose
+#                                         # name contains "narrow"
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,12 +24,22 @@ command -v python3 >/dev/null || { echo "python3 not found" >&2; exit 1; }
     echo "warning: fixtures are meant to come from POV-Ray 3.7" >&2
 
 out="$root/tests/fixtures/povray"
-args=(--povray "$povray" --out "$out")
-if [ $# -gt 0 ]; then
-    args+=(--only "$1")
+area_out="$out/area"
+args=(--povray "$povray")
+clean=()
+if [ $# -eq 0 ]; then
+    args+=(--out "$out" --area-out "$area_out")
+    clean=("$out" "$area_out")
+elif [ "$1" = area ]; then
+    args+=(--area-out "$area_out")
+    clean=("$area_out")
 else
-    # A full run starts clean so renamed or removed cases leave no stale files.
-    mkdir -p "$out"
-    find "$out" -maxdepth 1 -name '*.txt' -delete
+    args+=(--out "$out" --area-out "$area_out" --only "$1")
 fi
+# A whole-family run starts clean so renamed or removed cases leave no stale
+# files (README.md is not a .txt; -maxdepth 1 keeps area/ out of the first).
+for dir in ${clean[@]+"${clean[@]}"}; do
+    mkdir -p "$dir"
+    find "$dir" -maxdepth 1 -name '*.txt' -delete
+done
 exec python3 "$root/scripts/povray_fixtures.py" "${args[@]}"

@@ -2,7 +2,10 @@
 """Render light-attenuation fixtures with POV-Ray 3.7 and write them as text.
 
 Called by scripts/povray-fixtures.sh; see tests/fixtures/povray/README.md for
-the output format. Standard library only.
+the output format. Standard library only. `--out` renders the single-light
+family below; `--area-out` the area-light, parallel and soft-shadow family
+of scripts/povray_area_fixtures.py, which reuses this module's camera,
+mapping and PPM reader (format: tests/fixtures/povray/area/README.md).
 
 Every case renders one light over a white plane (`ambient 0 diffuse 1`,
 nothing else in the finish) through an orthographic camera looking straight
@@ -372,12 +375,14 @@ def read_ppm16(path):
     return img
 
 
-def render(povray, cs, workdir):
+def render(povray, cs, workdir, sdl=None, width=WIDTH, height=HEIGHT):
+    """Render `sdl` (default: scene_sdl(cs)) at width x height; the 16-bit
+    red channel as rows of pixels, top row first."""
     pov = os.path.join(workdir, cs["name"] + ".pov")
     out = os.path.join(workdir, cs["name"] + ".ppm")
     with open(pov, "w") as fh:
-        fh.write(scene_sdl(cs))
-    cmd = [povray, "-D", "-A", "-GA", "+W%d" % WIDTH, "+H%d" % HEIGHT,
+        fh.write(scene_sdl(cs) if sdl is None else sdl)
+    cmd = [povray, "-D", "-A", "-GA", "+W%d" % width, "+H%d" % height,
            "+FP16", "File_Gamma=1.0", "Dither=off", "+I" + pov, "+O" + out]
     res = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
     if res.returncode != 0 or not os.path.exists(out):
@@ -386,13 +391,14 @@ def render(povray, cs, workdir):
     return read_ppm16(out)
 
 
-def surface_point(cs, i, j, shift=(0.0, 0.0)):
-    """Surface point under pixel (i, j); `shift` moves it by a fraction of a
-    pixel (used only to show that the mapping check can tell)."""
+def surface_point(cs, i, j, shift=(0.0, 0.0), width=WIDTH, height=HEIGHT):
+    """Surface point under pixel (i, j) of a width x height image; `shift`
+    moves it by a fraction of a pixel (used only to show that the mapping
+    check can tell)."""
     loc, right, up = camera(cs)
     n = PLANES[cs["plane"]]["normal"]
-    u = (i + 0.5 + shift[0]) / WIDTH - 0.5
-    v = 0.5 - (j + 0.5 + shift[1]) / HEIGHT
+    u = (i + 0.5 + shift[0]) / width - 0.5
+    v = 0.5 - (j + 0.5 + shift[1]) / height
     origin = add(add(loc, scale(right, u)), scale(up, v))
     # The ray runs along -N; step back onto the plane.
     return sub(origin, scale(n, dot(n, sub(origin, cs["centre"]))))
@@ -479,28 +485,56 @@ def shifted_worst(cs, img, shift):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--povray", default="povray")
-    ap.add_argument("--out", required=True, help="fixture directory")
+    ap.add_argument("--out", help="directory for the single-light family")
+    ap.add_argument("--area-out", help="directory for the area-light family "
+                    "(scripts/povray_area_fixtures.py)")
     ap.add_argument("--only", help="render only cases whose name contains this")
     args = ap.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    todo = [cs for cs in cases() if not args.only or args.only in cs["name"]]
+    if not args.out and not args.area_out:
+        ap.error("give --out and/or --area-out")
+    failed = []
+    with tempfile.TemporaryDirectory(prefix="povray-fixtures-") as workdir:
+        if args.out:
+            failed += single_light_family(args.povray, args.out, args.only, workdir)
+        if args.area_out and not failed:
+            # The area module imports this one for the shared machinery; make
+            # that import find this very module rather than a second copy.
+            sys.modules.setdefault("povray_fixtures", sys.modules[__name__])
+            sys.dont_write_bytecode = True  # no scripts/__pycache__
+            import povray_area_fixtures
+            area_failed = povray_area_fixtures.run(args.povray, args.area_out,
+                                                   args.only, workdir)
+            if area_failed:
+                failed.append("area family off the reference or clipped: %s"
+                              % ", ".join(area_failed))
+    if failed:
+        raise SystemExit("; ".join(failed))
+
+
+def single_light_family(povray, outdir, only, workdir):
+    """Render the single-light cases into `outdir`; print the summary and
+    return a list of failure messages."""
+    os.makedirs(outdir, exist_ok=True)
+    todo = [cs for cs in cases() if not only or only in cs["name"]]
+    if not todo:
+        return []
     print("%-34s %9s %9s  rows band/in/out" % ("case", "all px", "kept px"))
     print("%-34s %9s %9s  (max |reference - pixel| in 16-bit steps)" % ("", "", ""))
     failed = []
-    with tempfile.TemporaryDirectory(prefix="povray-fixtures-") as workdir:
-        for cs in todo:
-            img, worst, kept, counts = process(args.povray, cs, workdir, args.out)
-            print("%-34s %9.4f %9.4f  %d/%d/%d" % (cs["name"], worst, kept, counts["band"],
-                                                 counts["in"], counts["out"]))
-            if cs["name"].startswith("mapping_"):
-                s = MAPPING_PROBE_SHIFT
-                probes = [shifted_worst(cs, img, d) for d in ((s, 0), (-s, 0), (0, s), (0, -s))]
-                print("%-34s   mapping moved by %g px: %s steps" % (
-                    "", s, " ".join("%.1f" % p for p in probes)))
-                if worst > MAPPING_LIMIT_STEPS or min(probes) <= 2 * MAPPING_LIMIT_STEPS:
-                    failed.append(cs["name"])
+    for cs in todo:
+        img, worst, kept, counts = process(povray, cs, workdir, outdir)
+        print("%-34s %9.4f %9.4f  %d/%d/%d" % (cs["name"], worst, kept, counts["band"],
+                                             counts["in"], counts["out"]))
+        if cs["name"].startswith("mapping_"):
+            s = MAPPING_PROBE_SHIFT
+            probes = [shifted_worst(cs, img, d) for d in ((s, 0), (-s, 0), (0, s), (0, -s))]
+            print("%-34s   mapping moved by %g px: %s steps" % (
+                "", s, " ".join("%.1f" % p for p in probes)))
+            if worst > MAPPING_LIMIT_STEPS or min(probes) <= 2 * MAPPING_LIMIT_STEPS:
+                failed.append(cs["name"])
     if failed:
-        raise SystemExit("pixel-to-point mapping check failed: %s" % ", ".join(failed))
+        return ["pixel-to-point mapping check failed: %s" % ", ".join(failed)]
+    return []
 
 
 if __name__ == "__main__":

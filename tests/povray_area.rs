@@ -42,17 +42,50 @@ const F32_SLACK: f64 = 1.0 / (1u64 << 17) as f64;
 /// POV-Ray's shadow rays ignore hits closer than this to either end.
 const SHADOW_TOLERANCE: f64 = 1e-3;
 
-/// Cases the fixture set must contain (the script may render more).
+/// The cases the fixture set must contain: every one the script renders.
 const REQUIRED: &[&str] = &[
+    "parallel_cylinder_r1_f3_fade_d4_n2",
+    "area_cylinder_2x5_r0.5_f2_t2",
+    "area_cylinder_3x3_fade_d4_n2",
+    "area_cylinder_3x3_r1_f2.5_t1.5",
+    "area_point_3x3_fade_d4_n2",
+    "area_point_5x5_orient_fade_d4_n2",
     "area_spot_1x1",
     "area_spot_2x2",
+    "area_spot_3x3_oblique_axes",
     "area_spot_3x5",
+    "area_spot_5x5_circular",
+    "area_spot_5x5_circular_orient",
+    "area_spot_5x5_fade_d4_n2",
+    "area_spot_5x5_fade_d8_n1",
+    "area_spot_5x5_illumination_off",
+    "area_spot_5x5_t7.3_bands",
     "area_spot_9x9",
-    "area_spot_circular",
-    "area_spot_orient",
-    "area_cylinder_3x3",
-    "area_cylinder_fade",
-    "area_point_fade",
+    "shadow_point_5x5_circular_on_a1",
+    "shadow_spot_4x4_off_a1",
+    "shadow_spot_4x4_on_a0",
+    "shadow_spot_5x5_off_a0",
+    "shadow_spot_5x5_off_a1",
+    "shadow_spot_5x5_off_a2",
+    "shadow_spot_5x5_on_a0",
+    "shadow_spot_5x5_on_a1",
+    "shadow_spot_5x5_on_a2",
+    "shadow_spot_6x6_on_default",
+    "shadow_spot_9x9_off_a0",
+    "shadow_spot_9x9_off_a1",
+    "shadow_spot_9x9_off_a2",
+    "shadow_spot_9x9_on_a0",
+    "shadow_spot_9x9_on_a0_dim",
+    "shadow_spot_9x9_on_a1",
+    "shadow_spot_9x9_on_a2",
+];
+/// Cases rendered but not reproduced yet: `parallel` spot and point lights
+/// are not built (issue 21 leaves them open; see the README's "Area lights
+/// and light modifiers").
+const NOT_YET: &[&str] = &[
+    "parallel_area_spot_3x3_r3_f8_fade_d4_n2",
+    "parallel_point_fade_d4_n2",
+    "parallel_spot_r10_f20_t5",
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -267,12 +300,13 @@ macro_rules! width {
                 v
             }
 
-            /// Builds the case's area light; `None` for cases without one.
+            /// Builds the case's area light (a plain light is a 1 × 1 grid
+            /// without shadows); `None` for the cases not built yet.
             pub(super) fn build(case: &Case) -> Option<Box<dyn Evaluate>> {
-                let (a1, a2, s1, s2) = case.area?;
-                if case.parallel && case.kind != Kind::Cylinder {
-                    // `parallel` spot and point lights are not built yet.
-                    println!("{}: parallel, skipped", case.name);
+                let (a1, a2, s1, s2) =
+                    case.area
+                        .unwrap_or(([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], 1, 1));
+                if NOT_YET.contains(&case.name.as_str()) {
                     return None;
                 }
                 let [d, n] = case.fade.map(|x| x as $F);
@@ -330,8 +364,11 @@ macro_rules! width {
                     let shadow = match case.sphere {
                         None => 1.0,
                         Some(sphere) => {
-                            let filter = self.shadow(
+                            // The light's colour scales the corners POV-Ray compares.
+                            let colour = [case.colour as $F; 3];
+                            let filter = self.shadow_coloured(
                                 point,
+                                colour,
                                 |_, _| [0.0; 2],
                                 |c| {
                                     let c = c.to_array().map(f64::from);
@@ -358,7 +395,11 @@ macro_rules! width {
                     self.intensity_batch(&xs, &ys, &zs, &mut out).unwrap();
                     for i in 0..xs.len() {
                         let scalar = self.intensity($V::new(xs[i], 0.0, zs[i]));
-                        assert_eq!(out[i].to_bits(), scalar.to_bits(), "{}: row {i}", case.name);
+                        // The lights' own agreement of batch and scalar
+                        // calls (docs/accuracy.md).
+                        let within =
+                            (f64::from(out[i]) - f64::from(scalar)).abs() <= 1.0 / (1 << 20) as f64;
+                        assert!(within, "{}: row {i}: {} vs {scalar}", case.name, out[i]);
                     }
                 }
             }
@@ -368,8 +409,7 @@ macro_rules! width {
                 let mut checked = 0;
                 for case in cases() {
                     let Some(area) = build(&case) else { continue };
-                    let (a1, a2, s1, s2) = case.area.unwrap();
-                    let _ = (a1, a2);
+                    let (s1, s2) = case.area.map_or((1, 1), |a| (a.2, a.3));
                     let lightlets = if case.area_illumination {
                         (s1 * s2) as usize
                     } else {
@@ -401,7 +441,7 @@ macro_rules! width {
             }
 
             #[test]
-            fn batch_intensity_equals_the_scalar_bit_for_bit() {
+            fn batch_intensity_equals_the_scalar() {
                 for case in cases() {
                     if let Some(area) = build(&case) {
                         area.batch_matches_scalar(&case);
@@ -434,10 +474,20 @@ width!(
 #[test]
 fn fixture_set_contains_the_required_cases() {
     let names: Vec<String> = cases().into_iter().map(|c| c.name).collect();
-    for required in REQUIRED {
+    for required in REQUIRED.iter().chain(NOT_YET) {
         assert!(
             names.iter().any(|n| n == required),
             "missing fixture {required}"
+        );
+    }
+    // Every parallel spot or point case is in NOT_YET, and only those.
+    for case in cases() {
+        let pending = case.parallel && case.kind != Kind::Cylinder;
+        assert_eq!(
+            pending,
+            NOT_YET.contains(&case.name.as_str()),
+            "{}",
+            case.name
         );
     }
 }
@@ -445,10 +495,6 @@ fn fixture_set_contains_the_required_cases() {
 #[test]
 fn shadow_ray_is_povray_s_ray() {
     for case in cases() {
-        let Some(area) = f64_lights::build(&case) else {
-            continue;
-        };
-        let _ = area;
         let x = [0.25, 0.0, -0.5];
         let c = [
             case.location[0] + 0.5,

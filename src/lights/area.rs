@@ -225,8 +225,12 @@ impl<L: AreaSource> AreaLight<L> {
         // Jitter and `orient` keep every lightlet within twice the axes'
         // summed length of the centre.
         let reach = 2.0 * (length(axis1) + length(axis2));
-        let largest = L::Real::from_f64(f64::MAX).to_f64();
-        if centre.iter().any(|c| !(libm::fabs(*c) + reach <= largest)) {
+        let fits = |c: f64| {
+            L::Real::from_f64(libm::fabs(c) + reach)
+                .to_f64()
+                .is_finite()
+        };
+        if !centre.iter().all(|c| fits(*c)) {
             return Err(Error::NonFinite {
                 parameter: "axis1",
                 value: length(axis1) + length(axis2),
@@ -353,9 +357,12 @@ impl<L: AreaSource> AreaLight<L> {
     /// caller's offset in `[-0.5, 0.5]²` in grid steps (`[0, 0]` without
     /// POV-Ray's `jitter`).
     ///
-    /// Indices beyond the grid continue its spacing; a non-finite jitter
-    /// component counts as 0, and a non-finite point (or the centre, with
-    /// `orient`) leaves the axes unturned.
+    /// So that every position is one of the grid's (the light's reach in a
+    /// [`LightSet`](crate::LightSet) relies on it), indices wrap around the
+    /// grid (`u` is taken modulo `size1`, `v` modulo `size2`), a jitter
+    /// component outside `[-0.5, 0.5]` or non-finite counts as 0, and a
+    /// non-finite point (or the centre itself, with `orient`) leaves the
+    /// axes unturned.
     pub fn lightlet(&self, point: L::Point, u: usize, v: usize, jitter: [L::Real; 2]) -> L::Point {
         let axes = self.axes_at(L::xyz(point).map(Real::to_f64));
         let o = self.offset(&axes, u, v, jitter.map(Real::to_f64));
@@ -399,9 +406,9 @@ impl<L: AreaSource> AreaLight<L> {
     /// Lightlet `(u, v)`'s offset from the centre: POV-Ray's grid (or its
     /// `circular` mapping) of the jittered indices.
     fn offset(&self, axes: &Axes, u: usize, v: usize, jitter: [f64; 2]) -> [f64; 3] {
-        let jitter = jitter.map(|j| if j.is_finite() { j } else { 0.0 });
-        let ju = u as f64 + jitter[0];
-        let jv = v as f64 + jitter[1];
+        let jitter = jitter.map(|j| if (-0.5..=0.5).contains(&j) { j } else { 0.0 });
+        let ju = (u % self.size1 as usize) as f64 + jitter[0];
+        let jv = (v % self.size2 as usize) as f64 + jitter[1];
         let steps = |size: u32| f64::from(size - 1);
         let (s, t) = if self.circular {
             // Both sizes are above 1 here. POV-Ray's +0.001 keeps the
@@ -531,7 +538,9 @@ impl<L: AreaSource> AreaLight<L> {
     /// (and without `orient`, whose grid turns from point to point), each
     /// lightlet is the light moved to its position and runs on the light's
     /// batch kernel, over blocks of the points; no allocation. The same
-    /// values as [`intensity`](Self::intensity), bit for bit.
+    /// values as [`intensity`](Self::intensity) within the light's own
+    /// agreement of batch and scalar calls (bit for bit on the Portable
+    /// and SSE2 kernels, within `2^-20` on the others: `docs/accuracy.md`).
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] if the four slices differ in length;
@@ -606,8 +615,9 @@ impl<L: AreaSource> AreaLight<L> {
     }
 
     /// What multiplies the light's colour in POV-Ray's diffuse term at a
-    /// point with unit `normal` (facing the side being lit), before
-    /// shadows: `A · N·L` from the centre without `area_illumination`, and
+    /// point with `normal` (facing the side being lit; of any length, it
+    /// is normalised, and a zero or non-finite normal lights nothing),
+    /// before shadows: `A · N·L` from the centre without `area_illumination`, and
     /// with it the mean over the lightlets of `A_k · N·L_k`, where a
     /// lightlet with `N·L_k < 10⁻¹⁰` adds nothing (POV-Ray's rule for
     /// lightlets behind the surface). In `[0, max A]`; never NaN or
@@ -624,10 +634,11 @@ impl<L: AreaSource> AreaLight<L> {
         normal: L::Point,
         mut jitter: impl FnMut(usize, usize) -> [L::Real; 2],
     ) -> L::Real {
-        let n = L::xyz(normal).map(Real::to_f64);
+        let Some(n) = unit_normal(L::xyz(normal).map(Real::to_f64)) else {
+            return L::Real::ZERO;
+        };
         let lit = |a: L::Real, towards: [f64; 3]| {
             let nl = dot(n, towards);
-            // NaN normals light nothing.
             if nl >= EPSILON {
                 a.to_f64() * nl
             } else {
@@ -710,6 +721,14 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 fn length(a: [f64; 3]) -> f64 {
     libm::sqrt(dot(a, a))
+}
+/// `n` normalised, through a power-of-two scaling so that no length
+/// overflows or underflows; `None` for zero and non-finite normals.
+fn unit_normal(n: [f64; 3]) -> Option<[f64; 3]> {
+    if !n.iter().all(|c| c.is_finite()) {
+        return None;
+    }
+    crate::models::vector::unit_direction([0.0; 3], n)
 }
 fn unit(a: [f64; 3]) -> [f64; 3] {
     let len = length(a);
