@@ -32,6 +32,7 @@ const EPSILON: f64 = 1e-10;
 
 /// The largest colour distance between neighbouring corners at which
 /// POV-Ray's adaptive soft shadow stops subdividing.
+#[cfg(feature = "std")]
 const ADAPTIVE_THRESHOLD: f64 = 0.1;
 
 mod sealed {
@@ -750,7 +751,8 @@ impl<L: AreaSource> AreaLight<L> {
     /// `jitter(u, v)` the caller's offset for lightlet `(u, v)` (return
     /// `[0, 0]` without `jitter`). `visible` returns the filter colour
     /// along the shadow ray ([`shadow_ray`](Self::shadow_ray) says which
-    /// ray): `[1, 1, 1]` unblocked, `[0, 0, 0]` blocked. A region is
+    /// ray): `[1, 1, 1]` unblocked, `[0, 0, 0]` blocked (a non-finite
+    /// component counts as 0). A region is
     /// subdivided while its level is below [`adaptive`](Self::adaptive)'s
     /// or two neighbouring corners differ by more than 0.1 (the sum of the
     /// channels' differences).
@@ -784,7 +786,7 @@ impl<L: AreaSource> AreaLight<L> {
         };
         let scale = colour.map(|c| c.to_f64() * attenuation);
         // POV-Ray skips a light whose colour at the point is below EPSILON.
-        if scale.iter().all(|c| !(libm::fabs(*c) >= EPSILON)) {
+        if !scale.iter().any(|c| libm::fabs(*c) >= EPSILON) {
             return [L::Real::ZERO; 3];
         }
         let p = L::xyz(point).map(Real::to_f64);
@@ -795,7 +797,9 @@ impl<L: AreaSource> AreaLight<L> {
             sample: |u: usize, v: usize| {
                 let o = self.offset(&axes, u, v, jitter(u, v).map(Real::to_f64));
                 let at = [0, 1, 2].map(|i| L::Real::from_f64(self.centre[i] + o[i]));
-                visible(L::point(at)).map(Real::to_f64)
+                // A non-finite filter colour from the caller counts as 0.
+                visible(L::point(at))
+                    .map(|c| Some(c.to_f64()).filter(|c| c.is_finite()).unwrap_or(0.0))
             },
             size2: self.size2 as usize,
             adaptive: self.adaptive,
