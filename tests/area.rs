@@ -165,7 +165,7 @@ fn circular_lightlets_lie_on_the_disc_and_orient_faces_the_point() {
     );
     // With orient, every lightlet is perpendicular to the direction from
     // the point to the centre, whatever the given axes.
-    let o = a.clone().orient(true).unwrap();
+    let o = a.orient(true).unwrap();
     let point = DVec3::new(3.0, 0.0, -1.0);
     let d = (DVec3::new(0.0, 5.0, 0.0) - point).normalize();
     for u in 0..5 {
@@ -444,7 +444,7 @@ fn the_adaptive_shadow_refines_where_corners_differ_and_averages_povray_s_way() 
 #[test]
 fn area_lights_are_attenuation_objects_with_batch_calls() {
     let a = grid(3, 3).area_illumination(true);
-    let boxed: Box<dyn Attenuation<Real = f64, Point = DVec3>> = Box::new(a.clone());
+    let boxed: Box<dyn Attenuation<Real = f64, Point = DVec3>> = Box::new(a);
     let pts = [
         DVec3::new(0.0, 0.0, 1.0),
         DVec3::new(2.0, 0.0, 0.5),
@@ -465,4 +465,210 @@ fn area_lights_are_attenuation_objects_with_batch_calls() {
             found: 2
         })
     );
+}
+
+/// A set of area lights whose lightlets light what the centre's cone does
+/// not: narrow spots with wide grids, a faded point grid, a cylinder grid
+/// with fade, and one of each without `area_illumination`.
+fn area_set(cutoff: f64) -> (spotlight::DLightSet, Vec<(spotlight::DLight, DVec3)>) {
+    use spotlight::{DLight, DLightSet};
+    let narrow = |x: f64| {
+        DSpotLight::builder(DVec3::new(x, 5.0, 0.0), DVec3::new(x, 0.0, 0.0))
+            .radius(2.0)
+            .falloff(4.0)
+            .build()
+            .unwrap()
+    };
+    let lights: Vec<(DLight, DVec3)> = vec![
+        (
+            AreaLight::new(narrow(0.0), DVec3::X * 4.0, DVec3::Z * 4.0, 5, 5)
+                .unwrap()
+                .area_illumination(true)
+                .into(),
+            DVec3::ONE,
+        ),
+        (
+            AreaLight::new(narrow(6.0), DVec3::X * 3.0, DVec3::Z, 4, 3)
+                .unwrap()
+                .orient(true)
+                .unwrap()
+                .area_illumination(true)
+                .into(),
+            DVec3::new(1.0, 0.5, 0.25),
+        ),
+        (
+            AreaLight::new(narrow(-6.0), DVec3::X * 4.0, DVec3::Z * 4.0, 5, 5)
+                .unwrap()
+                .into(),
+            DVec3::splat(0.5),
+        ),
+        (
+            AreaLight::new(
+                DPointLight::builder(DVec3::new(2.0, 3.0, 2.0))
+                    .fade(1.0, 2.0)
+                    .build()
+                    .unwrap(),
+                DVec3::X,
+                DVec3::Z,
+                3,
+                3,
+            )
+            .unwrap()
+            .area_illumination(true)
+            .into(),
+            DVec3::ONE,
+        ),
+        (
+            AreaLight::new(
+                DCylinderLight::builder(DVec3::new(-2.0, 4.0, -3.0), DVec3::new(-1.0, 0.0, -3.0))
+                    .radius(0.5)
+                    .falloff(1.0)
+                    .fade(2.0, 2.0)
+                    .build()
+                    .unwrap(),
+                DVec3::X,
+                DVec3::Z,
+                3,
+                2,
+            )
+            .unwrap()
+            .area_illumination(true)
+            .into(),
+            DVec3::ONE,
+        ),
+    ];
+    let mut set = DLightSet::with_cutoff(cutoff).unwrap();
+    for (light, colour) in &lights {
+        set.push(*light, *colour).unwrap();
+    }
+    (set, lights)
+}
+
+/// What each area light gives `(point, normal)`, by its own `shade`.
+fn shade_of(light: &spotlight::DLight, point: DVec3, normal: DVec3) -> f64 {
+    match light {
+        spotlight::DLight::AreaSpot(a) => a.shade(point, normal),
+        spotlight::DLight::AreaCylinder(a) => a.shade(point, normal),
+        spotlight::DLight::AreaPoint(a) => a.shade(point, normal),
+        _ => unreachable!("the set holds area lights"),
+    }
+}
+
+/// The attenuation of an area light's own light, from its centre.
+fn centre_of(light: &spotlight::DLight, point: DVec3) -> f64 {
+    match light {
+        spotlight::DLight::AreaSpot(a) => a.light().intensity(point),
+        spotlight::DLight::AreaCylinder(a) => a.light().intensity(point),
+        spotlight::DLight::AreaPoint(a) => a.light().intensity(point),
+        _ => unreachable!("the set holds area lights"),
+    }
+}
+
+#[test]
+fn light_sets_shade_area_lights_as_their_own_shade_and_cull_none_that_arrives() {
+    let (set, lights) = area_set(0.0);
+    let mut rng = Rng::new(0xA2EA_0004);
+    let n = 4096;
+    let points: Vec<DVec3> = (0..n)
+        .map(|_| DVec3::new(rng.uniform(-10.0, 10.0), 0.0, rng.uniform(-8.0, 8.0)))
+        .collect();
+    let normals: Vec<DVec3> = (0..n)
+        .map(|_| DVec3::new(rng.uniform(-0.3, 0.3), 1.0, rng.uniform(-0.3, 0.3)).normalize())
+        .collect();
+    let mut out = vec![DVec3::ZERO; n];
+    set.shade_points(&points, &normals, &mut out).unwrap();
+    let mut lit_off_cone = 0;
+    for i in 0..n {
+        let want: DVec3 = lights
+            .iter()
+            .map(|(l, c)| *c * shade_of(l, points[i], normals[i]))
+            .sum();
+        assert!(
+            (out[i] - want).abs().max_element() <= 1e-12 * want.max_element().max(1.0),
+            "{}: {} vs {want}",
+            points[i],
+            out[i]
+        );
+        // Points a light's lightlets reach outside its centre's own reach.
+        lit_off_cone += lights
+            .iter()
+            .filter(|(l, _)| {
+                centre_of(l, points[i]) == 0.0 && shade_of(l, points[i], normals[i]) > 0.0
+            })
+            .count();
+    }
+    assert!(
+        lit_off_cone > 100,
+        "only {lit_off_cone} points lit off the centres' cones"
+    );
+}
+
+#[test]
+fn the_many_light_sampler_picks_area_lights_wherever_their_lightlets_arrive() {
+    let (set, lights) = area_set(0.0);
+    let ids: Vec<spotlight::LightId> = set.iter().map(|(id, _)| id).collect();
+    let mut rng = Rng::new(0xA2EA_0005);
+    let mut checked = 0;
+    for _ in 0..4000 {
+        let point = DVec3::new(rng.uniform(-10.0, 10.0), 0.0, rng.uniform(-8.0, 8.0));
+        let normal = DVec3::Y;
+        let mut total = 0.0;
+        for (i, (light, _)) in lights.iter().enumerate() {
+            let id = ids[i];
+            let arrives = shade_of(light, point, normal) > 0.0;
+            let p = set.light_pmf_at(point, normal, id);
+            assert!(p.is_finite() && (0.0..=1.0).contains(&p));
+            if arrives {
+                assert!(p > 0.0, "{point}: light {i} arrives, probability 0");
+                checked += 1;
+            }
+            total += p;
+        }
+        if total > 0.0 {
+            assert!((total - 1.0).abs() < 1e-9, "{point}: pmfs sum to {total}");
+        }
+    }
+    assert!(checked > 1000);
+}
+
+#[test]
+fn points_only_off_centre_lightlets_reach_are_shaded_and_sampled() {
+    use spotlight::DLightSet;
+    // A 2°/4° spot 5 up lights a disc of radius 0.35 under its centre; its
+    // lightlets, 4 either side, light the points around x = 3.5 alone.
+    let narrow = DSpotLight::builder(DVec3::new(0.0, 5.0, 0.0), DVec3::ZERO)
+        .radius(2.0)
+        .falloff(4.0)
+        .build()
+        .unwrap();
+    let area = AreaLight::new(narrow, DVec3::X * 8.0, DVec3::Z * 8.0, 9, 9)
+        .unwrap()
+        .area_illumination(true);
+    let mut set = DLightSet::new();
+    let id = set.push(area, DVec3::ONE).unwrap();
+    let mut rng = Rng::new(0xA2EA_0006);
+    let points: Vec<DVec3> = (0..512)
+        .map(|_| DVec3::new(rng.uniform(3.8, 4.2), 0.0, rng.uniform(-0.2, 0.2)))
+        .collect();
+    let normals = vec![DVec3::Y; points.len()];
+    let mut out = vec![DVec3::ZERO; points.len()];
+    set.shade_points(&points, &normals, &mut out).unwrap();
+    let mut lit = 0;
+    for (p, o) in points.iter().zip(&out) {
+        assert_eq!(narrow.intensity(*p), 0.0, "{p} is in the centre's cone");
+        let want = area.shade(*p, DVec3::Y);
+        assert!((o.x - want).abs() <= 1e-12, "{p}: {o} vs {want}");
+        if want > 0.0 {
+            lit += 1;
+            assert!(
+                set.light_pmf_at(*p, DVec3::Y, id) > 0.0,
+                "{p}: lit, probability 0"
+            );
+            assert!(
+                set.sample_light_at(*p, DVec3::Y, 0.5).is_some(),
+                "{p}: lit, nothing sampled"
+            );
+        }
+    }
+    assert!(lit > 100, "only {lit} points lit");
 }

@@ -111,3 +111,8 @@ fn scene_corpus_holds() {
 fn compat_corpus_holds() {
     replay("compat");
 }
+
+#[test]
+fn area_corpus_holds() {
+    replay("area");
+}

@@ -35,7 +35,7 @@ const EPSILON: f64 = 1e-10;
 #[cfg(feature = "std")]
 const ADAPTIVE_THRESHOLD: f64 = 0.1;
 
-mod sealed {
+pub(crate) mod sealed {
     use super::Attenuation;
 
     /// How a light's lightlets differ from it.
@@ -69,6 +69,25 @@ mod sealed {
         fn xyz(point: Self::Point) -> [Self::Real; 3];
         /// An array as a point.
         fn point(xyz: [Self::Real; 3]) -> Self::Point;
+        /// The light's `intensity_batch` without the length checks.
+        #[cfg(feature = "std")]
+        fn attenuate_soa(
+            &self,
+            xs: &[Self::Real],
+            ys: &[Self::Real],
+            zs: &[Self::Real],
+            out: &mut [Self::Real],
+        );
+        /// Adds `color · a · max(0, N·L)` to `acc` (the scenes' shading).
+        #[cfg(feature = "std")]
+        fn accumulate_soa(
+            &self,
+            color: [Self::Real; 3],
+            a: &[Self::Real],
+            points: [&[Self::Real]; 3],
+            normals: [&[Self::Real]; 3],
+            acc: [&mut [Self::Real]; 3],
+        );
     }
 }
 use sealed::{Lightlets, Sealed};
@@ -96,6 +115,21 @@ macro_rules! located_source {
             }
             fn point(xyz: [Self::Real; 3]) -> glam::$V {
                 glam::$V::from_array(xyz)
+            }
+            #[cfg(feature = "std")]
+            fn attenuate_soa(&self, xs: &[Self::Real], ys: &[Self::Real], zs: &[Self::Real], out: &mut [Self::Real]) {
+                crate::$Light::attenuate(self, xs, ys, zs, out)
+            }
+            #[cfg(feature = "std")]
+            fn accumulate_soa(
+                &self,
+                color: [Self::Real; 3],
+                a: &[Self::Real],
+                points: [&[Self::Real]; 3],
+                normals: [&[Self::Real]; 3],
+                acc: [&mut [Self::Real]; 3],
+            ) {
+                crate::$Light::accumulate(self, color, a, points, normals, acc)
             }
         }
     )*};
@@ -125,6 +159,21 @@ macro_rules! cylinder_source {
             }
             fn point(xyz: [Self::Real; 3]) -> glam::$V {
                 glam::$V::from_array(xyz)
+            }
+            #[cfg(feature = "std")]
+            fn attenuate_soa(&self, xs: &[Self::Real], ys: &[Self::Real], zs: &[Self::Real], out: &mut [Self::Real]) {
+                crate::$Light::attenuate(self, xs, ys, zs, out)
+            }
+            #[cfg(feature = "std")]
+            fn accumulate_soa(
+                &self,
+                color: [Self::Real; 3],
+                a: &[Self::Real],
+                points: [&[Self::Real]; 3],
+                normals: [&[Self::Real]; 3],
+                acc: [&mut [Self::Real]; 3],
+            ) {
+                crate::$Light::accumulate(self, color, a, points, normals, acc)
             }
         }
     )*};
@@ -162,7 +211,7 @@ cylinder_source!(CylinderLight, Vec3; DCylinderLight, DVec3);
 /// assert!(area.intensity(edge) > 0.0 && area.intensity(edge) < spot.intensity(edge) + 0.2);
 /// # Ok::<(), spotlight::Error>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AreaLight<L> {
     light: L,
     axis1: [f64; 3],
@@ -638,17 +687,31 @@ impl<L: AreaSource> AreaLight<L> {
         let Some(n) = unit_normal(L::xyz(normal).map(Real::to_f64)) else {
             return L::Real::ZERO;
         };
+        L::Real::from_f64(self.lit(point, n, EPSILON, &mut jitter))
+    }
+
+    /// The mean over the lightlets (the centre alone without
+    /// `area_illumination`) of `A_k · N·L_k`, counting only `N·L_k >=
+    /// min_cos`, for a normal `n` as given.
+    fn lit(
+        &self,
+        point: L::Point,
+        n: [f64; 3],
+        min_cos: f64,
+        jitter: &mut impl FnMut(usize, usize) -> [L::Real; 2],
+    ) -> f64 {
         let lit = |a: L::Real, towards: [f64; 3]| {
             let nl = dot(n, towards);
-            if nl >= EPSILON {
-                a.to_f64() * nl
+            let a = a.to_f64();
+            if nl >= min_cos && a > 0.0 {
+                a * nl
             } else {
                 0.0
             }
         };
         if !self.area_illumination {
             let towards = L::xyz(self.light.light_direction(point)).map(Real::to_f64);
-            return L::Real::from_f64(lit(self.light.intensity(point), towards));
+            return lit(self.light.intensity(point), towards);
         }
         let axes = self.axes_at(L::xyz(point).map(Real::to_f64));
         let mut sum = 0.0;
@@ -656,7 +719,7 @@ impl<L: AreaSource> AreaLight<L> {
             let (a, towards) = self.lightlet_at(point, &axes, u, v, jitter(u, v).map(Real::to_f64));
             sum += lit(a, towards);
         });
-        L::Real::from_f64(sum / self.lightlet_count() as f64)
+        sum / self.lightlet_count() as f64
     }
 
     /// The direction and length of the shadow ray POV-Ray traces from
@@ -737,6 +800,115 @@ fn unit(a: [f64; 3]) -> [f64; 3] {
         a.map(|c| c / len)
     } else {
         a
+    }
+}
+
+/// What the scenes (`LightSet`) ask of an area light.
+#[cfg(feature = "std")]
+impl<L: AreaSource> AreaLight<L> {
+    /// The farthest any lightlet can be from the centre, jittered or not,
+    /// oriented or not: `|s|, |t| <= 1` for jitter up to half a grid step
+    /// (1.001 with the circular mapping's shift), times the axes' lengths
+    /// (both `|axis1|` with `orient`), widened by 2^-20 for rounding.
+    pub(crate) fn extent(&self) -> f64 {
+        let along = |axis: [f64; 3], size: u32| if size > 1 { length(axis) } else { 0.0 };
+        let reach = if self.orient {
+            2.0 * length(self.axis1)
+        } else {
+            along(self.axis1, self.size1) + along(self.axis2, self.size2)
+        };
+        reach * 1.001 * (1.0 + libm::ldexp(1.0, -20))
+    }
+
+    /// What the light gives a point for the many-light sampler's leaves:
+    /// the mean of `A_k · max(0, N·L_k)` for the normal as given, or the
+    /// attenuation for a point in a volume (`None`).
+    pub(crate) fn weight(&self, point: L::Point, normal: Option<[f64; 3]>) -> f64 {
+        match normal {
+            None => self.intensity(point).to_f64(),
+            Some(n) => self.lit(point, n, f64::MIN_POSITIVE, &mut |_, _| [L::Real::ZERO; 2]),
+        }
+    }
+
+    /// Adds `color · Σ_k A_k · max(0, N·L_k) / count` to `acc` at each
+    /// point (the normals as given), as `LightSet::shade_points` does for
+    /// a single light; `a` is scratch of the points' length. Every
+    /// lightlet on the light's kernels where its offset is fixed.
+    pub(crate) fn accumulate_soa(
+        &self,
+        color: [L::Real; 3],
+        points: [&[L::Real]; 3],
+        normals: [&[L::Real]; 3],
+        a: &mut [L::Real],
+        acc: [&mut [L::Real]; 3],
+    ) {
+        let [xs, ys, zs] = points;
+        if !self.area_illumination {
+            self.light.attenuate_soa(xs, ys, zs, a);
+            self.light.accumulate_soa(color, a, points, normals, acc);
+            return;
+        }
+        let [ar, ag, ab] = acc;
+        if self.orient || self.lightlets != Lightlets::Moved {
+            for i in 0..xs.len() {
+                let n = [normals[0][i], normals[1][i], normals[2][i]].map(Real::to_f64);
+                let point = L::point([xs[i], ys[i], zs[i]]);
+                let lit = L::Real::from_f64(
+                    self.lit(point, n, f64::MIN_POSITIVE, &mut |_, _| [L::Real::ZERO; 2]),
+                );
+                ar[i] = ar[i] + color[0] * lit;
+                ag[i] = ag[i] + color[1] * lit;
+                ab[i] = ab[i] + color[2] * lit;
+            }
+            return;
+        }
+        let count = self.count();
+        let share = color.map(|c| c / count);
+        let axes = self.axes_at([0.0; 3]);
+        for v in 0..self.size2 as usize {
+            for u in 0..self.size1 as usize {
+                let moved = self
+                    .light
+                    .moved_to(self.position(self.offset(&axes, u, v, [0.0; 2])));
+                moved.attenuate_soa(xs, ys, zs, a);
+                moved.accumulate_soa(share, a, points, normals, [&mut *ar, &mut *ag, &mut *ab]);
+            }
+        }
+    }
+
+    /// The light's `intensity_batch` without the length checks.
+    pub(crate) fn attenuate_soa(
+        &self,
+        xs: &[L::Real],
+        ys: &[L::Real],
+        zs: &[L::Real],
+        out: &mut [L::Real],
+    ) {
+        // The lengths are equal: the checks pass.
+        let _ = self.intensity_batch(xs, ys, zs, out);
+    }
+
+    /// [`intensity_batch`](Self::intensity_batch) spread over every core
+    /// (feature `rayon`), in blocks of a few thousand points: the same
+    /// values, bit for bit.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the four slices differ in length;
+    /// `out` is then untouched.
+    #[cfg(feature = "rayon")]
+    pub fn par_intensity_batch(
+        &self,
+        xs: &[L::Real],
+        ys: &[L::Real],
+        zs: &[L::Real],
+        out: &mut [L::Real],
+    ) -> Result<(), Error>
+    where
+        L: Sync,
+    {
+        batch_lengths(xs, ys, zs, out)?;
+        crate::parallel::batch(xs, ys, zs, out, |x, y, z, o| self.attenuate_soa(x, y, z, o));
+        Ok(())
     }
 }
 

@@ -65,6 +65,10 @@ impl LightSet {
                 Light::Spot(l) => (0, l.gpu_params().to_bytes().to_vec()),
                 Light::Cylinder(l) => (1, l.gpu_params().to_bytes().to_vec()),
                 Light::Point(l) => (2, l.gpu_params().to_bytes().to_vec()),
+                // The WGSL walk has no area lights: their centre's light.
+                Light::AreaSpot(a) => (0, a.light().gpu_params().to_bytes().to_vec()),
+                Light::AreaCylinder(a) => (1, a.light().gpu_params().to_bytes().to_vec()),
+                Light::AreaPoint(a) => (2, a.light().gpu_params().to_bytes().to_vec()),
             };
             let mut words = std::vec![
                 kind,

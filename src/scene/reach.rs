@@ -269,6 +269,51 @@ pub(crate) fn point(location: [f64; 3], inputs: &ReachInputs) -> Reach {
     }
 }
 
+/// A reach widened to hold every point within `by` of it: what the lights
+/// moved by up to `by` reach together (the lightlets of an area spot or
+/// point light). A cone keeps its angle, its apex moved back along the
+/// axis by `by / sin θ` (the cone's offset by `by` lies in that cone, for
+/// θ below 90°); a wider cone becomes the sphere around the apex; a
+/// sphere grows by `by`.
+pub(crate) fn widened(r: Reach, by: f64) -> Reach {
+    let back = |d: f64| [0, 1, 2].map(|i| r.apex[i] - r.axis[i] * d);
+    match r.shape {
+        _ if by == 0.0 => r,
+        Shape::Cone {
+            half_angle, sin, ..
+        } if half_angle < core::f64::consts::FRAC_PI_2 && sin > 0.0 => {
+            let d = by / sin;
+            Reach {
+                apex: back(d),
+                range: r.range + by + d,
+                ..r
+            }
+        }
+        Shape::Cone { .. } | Shape::Sphere => Reach {
+            shape: Shape::Sphere,
+            range: r.range + by,
+            ..r
+        },
+        Shape::Cylinder { radius } => Reach {
+            apex: back(by),
+            shape: Shape::Cylinder {
+                radius: radius + by,
+            },
+            range: r.range + 2.0 * by,
+            ..r
+        },
+    }
+}
+
+/// The reach of every direction without end: no culling at all.
+pub(crate) fn everywhere(r: Reach) -> Reach {
+    Reach {
+        shape: Shape::Sphere,
+        range: f64::INFINITY,
+        ..r
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

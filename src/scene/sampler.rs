@@ -594,11 +594,7 @@ impl Sampler {
         let p = s.point.map(L::F::from_f64);
         for (w, &i) in w.iter_mut().zip(ids) {
             let y = self.luminance[i as usize];
-            let (a, l) = lights[i as usize].at(p);
-            let cosine = s
-                .normal
-                .map_or(1.0, |n| dot(n, l.map(Real::to_f64)).max(0.0));
-            *w = y * a.to_f64() * cosine + floor_of(y);
+            *w = y * lights[i as usize].weight(p, s.normal) + floor_of(y);
         }
         if !positive(w.iter().sum()) {
             // As in `split`: the floors underflowed.

@@ -401,13 +401,12 @@ impl<L: SceneLight> Core<L> {
                 continue;
             }
             let a = &mut a[r.clone()];
-            light.attenuate(&xs[r.clone()], &ys[r.clone()], &zs[r.clone()], a);
             let [ar, ag, ab] = &mut acc;
-            light.accumulate(
+            light.shade_into(
                 color,
-                a,
                 [&xs[r.clone()], &ys[r.clone()], &zs[r.clone()]],
                 [&nx[r.clone()], &ny[r.clone()], &nz[r.clone()]],
+                a,
                 [&mut ar[r.clone()], &mut ag[r.clone()], &mut ab[r]],
             );
         }

@@ -132,6 +132,7 @@ macro_rules! width {
                 }
                 $Light::Cylinder(l) => l.sample_emission_batch(&us, &mut batch).unwrap(),
                 $Light::Point(l) => l.sample_emission_batch(&us, &mut batch).unwrap(),
+                _ => unreachable!("Params builds single lights"),
             }
             for (u, from_batch) in us.iter().zip(&batch) {
                 let e = light.sample_emission(*u);
@@ -202,6 +203,7 @@ macro_rules! width {
                             );
                         }
                     }
+                    _ => unreachable!("Params builds single lights"),
                 }
             }
             // Any vectors: directions for spot and point lights, points
@@ -215,6 +217,7 @@ macro_rules! width {
                     $Light::Spot(l) => l.emission_pdf($V::from_array(v)),
                     $Light::Point(l) => l.emission_pdf($V::from_array(v)),
                     $Light::Cylinder(l) => l.emission_pdf_at($V::from_array(v)),
+                    _ => unreachable!("Params builds single lights"),
                 });
                 let context = || format!("{p:?}: pdf {pdf} at {v:?}");
                 assert!(pdf.is_finite() && pdf >= 0.0, "{}", context());

@@ -11,6 +11,7 @@
 //! | `emission` | [`emission`] | `power`, `sample_emission(_batch)`, the pdfs |
 //! | `scene` | [`scene`] | `LightSet`/`DLightSet`, the many-light sampler, `gpu_params` |
 //! | `compat` | [`compat`] | the eleven renderer profiles, `from_pov`/`to_pov`, `FadeMatch` |
+//! | `area` | [`area`] | `AreaLight` over any light: grid, shade, batch, adaptive shadow |
 //!
 //! The crate that includes this module (with `#[path]`) must also hold the
 //! references of `tests/common` at its root, under the names the test
@@ -21,6 +22,7 @@
 // Negated comparisons route NaN on purpose, as in the crate itself.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod area;
 pub mod bytes;
 pub mod compat;
 pub mod emission;
@@ -33,10 +35,11 @@ pub mod scene;
 pub type Check = fn(&[u8]);
 
 /// Every target's name and body, in the order of the table above.
-pub const TARGETS: [(&str, Check); 5] = [
+pub const TARGETS: [(&str, Check); 6] = [
     ("evaluate", evaluate::check),
     ("lights", lights::check),
     ("emission", emission::check),
     ("scene", scene::check),
     ("compat", compat::check),
+    ("area", area::check),
 ];

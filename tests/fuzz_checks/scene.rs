@@ -582,9 +582,9 @@ fn check_gpu(set: &LightSet, lights: &[Light], colors: &[Vec3]) {
         [nodes as u32, lights.len() as u32, 1 + nodes as u32, 0]
     );
     let kind = |l: &Light| match l {
-        Light::Spot(_) => 0,
-        Light::Cylinder(_) => 1,
-        Light::Point(_) => 2,
+        Light::Spot(_) | Light::AreaSpot(_) => 0,
+        Light::Cylinder(_) | Light::AreaCylinder(_) => 1,
+        Light::Point(_) | Light::AreaPoint(_) => 2,
     };
     let mut want: Vec<[u32; 4]> = lights
         .iter()
