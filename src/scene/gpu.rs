@@ -34,7 +34,9 @@ impl LightSet {
     /// The whole set as one GPU storage buffer, for the WGSL walk of
     /// [`LIGHT_SET_WGSL`](crate::shader::LIGHT_SET_WGSL): its culling
     /// hierarchy flattened, then every light's [`gpu_params`
-    /// ](crate::SpotLight::gpu_params) with its colour.
+    /// ](crate::SpotLight::gpu_params) with its colour. The WGSL walk has
+    /// no area lights: an [`AreaLight`](crate::AreaLight) is exported as
+    /// its centre's light (exact without `area_illumination`).
     ///
     /// ```
     /// use spotlight::glam::Vec3;
