@@ -544,24 +544,26 @@ fn area_set(cutoff: f64) -> (spotlight::DLightSet, Vec<(spotlight::DLight, DVec3
     (set, lights)
 }
 
-/// What each area light gives `(point, normal)`, by its own `shade`.
+/// `$body` with `$a` bound to the area light a `DLight` holds.
+macro_rules! on_area {
+    ($light:expr, |$a:ident| $body:expr) => {
+        match $light {
+            spotlight::DLight::AreaSpot($a) => $body,
+            spotlight::DLight::AreaCylinder($a) => $body,
+            spotlight::DLight::AreaPoint($a) => $body,
+            _ => unreachable!("the set holds area lights"),
+        }
+    };
+}
+
+/// What an area light gives `(point, normal)`, by its own `shade`.
 fn shade_of(light: &spotlight::DLight, point: DVec3, normal: DVec3) -> f64 {
-    match light {
-        spotlight::DLight::AreaSpot(a) => a.shade(point, normal),
-        spotlight::DLight::AreaCylinder(a) => a.shade(point, normal),
-        spotlight::DLight::AreaPoint(a) => a.shade(point, normal),
-        _ => unreachable!("the set holds area lights"),
-    }
+    on_area!(light, |a| a.shade(point, normal))
 }
 
 /// The attenuation of an area light's own light, from its centre.
 fn centre_of(light: &spotlight::DLight, point: DVec3) -> f64 {
-    match light {
-        spotlight::DLight::AreaSpot(a) => a.light().intensity(point),
-        spotlight::DLight::AreaCylinder(a) => a.light().intensity(point),
-        spotlight::DLight::AreaPoint(a) => a.light().intensity(point),
-        _ => unreachable!("the set holds area lights"),
-    }
+    on_area!(light, |a| a.light().intensity(point))
 }
 
 #[test]

@@ -97,18 +97,23 @@ use sealed::{Lightlets, Sealed};
 /// and their `f64` twins. Sealed.
 pub trait AreaSource: Attenuation + Clone + Sealed {}
 
-macro_rules! located_source {
-    ($($Light:ident, $V:ident);*) => {$(
+/// [`AreaSource`] for one light type: how its lightlets differ from it
+/// (`$lightlets`, with the light as `$l`) and how one is made
+/// (`$moved`, with the light as `$m` and the lightlet's position `$at`).
+macro_rules! area_source {
+    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr, |$m:ident, $at:ident| $moved:expr) => {
         impl AreaSource for crate::$Light {}
         impl Sealed for crate::$Light {
             fn centre(&self) -> [f64; 3] {
                 self.location().to_array().map(f64::from)
             }
             fn lightlets(&self) -> Lightlets {
-                Lightlets::Moved
+                let $l = self;
+                $lightlets
             }
-            fn moved_to(&self, location: [f64; 3]) -> Self {
-                crate::$Light::moved_to(self, location)
+            fn moved_to(&self, $at: [f64; 3]) -> Self {
+                let $m = self;
+                $moved
             }
             fn xyz(point: glam::$V) -> [Self::Real; 3] {
                 point.to_array()
@@ -117,7 +122,13 @@ macro_rules! located_source {
                 glam::$V::from_array(xyz)
             }
             #[cfg(feature = "std")]
-            fn attenuate_soa(&self, xs: &[Self::Real], ys: &[Self::Real], zs: &[Self::Real], out: &mut [Self::Real]) {
+            fn attenuate_soa(
+                &self,
+                xs: &[Self::Real],
+                ys: &[Self::Real],
+                zs: &[Self::Real],
+                out: &mut [Self::Real],
+            ) {
                 crate::$Light::attenuate(self, xs, ys, zs, out)
             }
             #[cfg(feature = "std")]
@@ -132,50 +143,31 @@ macro_rules! located_source {
                 crate::$Light::accumulate(self, color, a, points, normals, acc)
             }
         }
+    };
+}
+
+/// Spot and point lights: a lightlet is the light moved.
+macro_rules! located_source {
+    ($($Light:ident, $V:ident);*) => {$(
+        area_source!($Light, $V, |_l| Lightlets::Moved, |l, at| crate::$Light::moved_to(l, at));
     )*};
 }
 located_source!(SpotLight, Vec3; DSpotLight, DVec3; PointLight, Vec3; DPointLight, DVec3);
 
+/// Cylinder lights: a lightlet keeps the centre's cylinder, so it is never
+/// moved.
 macro_rules! cylinder_source {
     ($($Light:ident, $V:ident);*) => {$(
-        impl AreaSource for crate::$Light {}
-        impl Sealed for crate::$Light {
-            fn centre(&self) -> [f64; 3] {
-                self.location().to_array().map(f64::from)
-            }
-            fn moved_to(&self, _: [f64; 3]) -> Self {
-                // Never asked: a cylinder's lightlets keep its cylinder.
-                *self
-            }
-            fn lightlets(&self) -> Lightlets {
-                Lightlets::Cylinder {
-                    point_at: self.point_at().to_array().map(f64::from),
-                    axis: self.exact_model().axis,
-                    faded: self.exact_model().fade.kind != FadeKind::None,
-                }
-            }
-            fn xyz(point: glam::$V) -> [Self::Real; 3] {
-                point.to_array()
-            }
-            fn point(xyz: [Self::Real; 3]) -> glam::$V {
-                glam::$V::from_array(xyz)
-            }
-            #[cfg(feature = "std")]
-            fn attenuate_soa(&self, xs: &[Self::Real], ys: &[Self::Real], zs: &[Self::Real], out: &mut [Self::Real]) {
-                crate::$Light::attenuate(self, xs, ys, zs, out)
-            }
-            #[cfg(feature = "std")]
-            fn accumulate_soa(
-                &self,
-                color: [Self::Real; 3],
-                a: &[Self::Real],
-                points: [&[Self::Real]; 3],
-                normals: [&[Self::Real]; 3],
-                acc: [&mut [Self::Real]; 3],
-            ) {
-                crate::$Light::accumulate(self, color, a, points, normals, acc)
-            }
-        }
+        area_source!(
+            $Light,
+            $V,
+            |l| Lightlets::Cylinder {
+                point_at: l.point_at().to_array().map(f64::from),
+                axis: l.exact_model().axis,
+                faded: l.exact_model().fade.kind != FadeKind::None,
+            },
+            |l, _at| *l
+        );
     )*};
 }
 cylinder_source!(CylinderLight, Vec3; DCylinderLight, DVec3);
