@@ -98,6 +98,10 @@ peer_spot! {
     ///
     /// The rim's floor of 0.0001 is Godot's: on the axis the cone factor
     /// is `1 − 0.0001^(1/spot_attenuation)` (0.9999 by default), not 1.
+    /// For an `attenuation` other than 0, 1 or 2 the distance's power is
+    /// computed as `2^z` and kept within `[2^-64, 2^64]`: where the exact
+    /// factor is below `2^-64` (far away with a huge exponent), this gives
+    /// `2^-64`.
     ///
     /// # Errors
     /// [`Error::NotPositive`] for `spot_angle <= 0` (Godot divides by

@@ -75,7 +75,9 @@ peer_spot! {
     /// (`getSpotAttenuation`, `getDistanceAttenuation`; r155 and later,
     /// where lights are physically based). three.js's defaults are
     /// `angle = π/3`, `penumbra = 0`, `decay = 2`, `distance = 0` (no
-    /// window).
+    /// window). For a `decay` other than 0, 1 or 2 the power is computed as
+    /// `2^z` and kept within `[2^-64, 2^64]`: where the exact factor is
+    /// below `2^-64`, this gives `2^-64`.
     ///
     /// `penumbra == 0` gives GLSL's smoothstep equal edges, which GLSL
     /// leaves undefined: here it is a hard edge, lit on the edge itself, as

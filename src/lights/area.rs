@@ -718,10 +718,14 @@ impl<L: AreaSource> AreaLight<L> {
     /// `point` to a lightlet at `lightlet`: towards it, over the distance
     /// to it, for spot and point lights; for a cylinder light, whose light
     /// is parallel, from `point_at` towards the lightlet, over the
-    /// distance to the lightlet's plane. For a renderer's `visible`.
+    /// distance to the lightlet's plane. For a renderer's `visible`. The
+    /// zero vector and length 0 for a non-finite point or lightlet.
     pub fn shadow_ray(&self, point: L::Point, lightlet: L::Point) -> (L::Point, L::Real) {
         let p = L::xyz(point).map(Real::to_f64);
         let c = L::xyz(lightlet).map(Real::to_f64);
+        if !p.iter().chain(&c).all(|x| x.is_finite()) {
+            return (L::point([L::Real::ZERO; 3]), L::Real::ZERO);
+        }
         let (dir, len) = match self.lightlets {
             Lightlets::Moved => {
                 let d = crate::models::vector::unit_direction(p, c).unwrap_or([0.0; 3]);

@@ -489,6 +489,17 @@ fn capped(x: f64) -> f64 {
     x.min(INVERSE_CAP)
 }
 
+/// A power-form inverse factor (`d^(−n)` for an exponent other than 0, 1
+/// or 2), which the types document as kept within `[2^-64, 2^64]`.
+fn powered(x: f64) -> f64 {
+    x.clamp(1.0 / INVERSE_CAP, INVERSE_CAP)
+}
+
+/// Whether a decay or attenuation exponent takes the power form.
+fn power_form(n: f64) -> bool {
+    n != 0.0 && n != 1.0 && n != 2.0
+}
+
 impl Distance {
     fn new(p: &Params) -> Distance {
         match *p {
@@ -529,7 +540,12 @@ impl Distance {
                 window * capped(1.0 / (d * d))
             }
             Distance::Three { decay, distance } => {
-                let inverse = capped(1.0 / d.powf(decay).max(0.01));
+                let inverse = 1.0 / d.powf(decay).max(0.01);
+                let inverse = if power_form(decay) {
+                    powered(inverse)
+                } else {
+                    capped(inverse)
+                };
                 let window = if distance > 0.0 {
                     let w = sat(1.0 - (d / distance).powi(4));
                     w * w
@@ -550,7 +566,13 @@ impl Distance {
             }
             Distance::Godot { range, attenuation } => {
                 let w = (1.0 - (d / range).powi(4)).max(0.0);
-                w * w * capped(d.max(1e-4).powf(-attenuation))
+                let inverse = d.max(1e-4).powf(-attenuation);
+                let inverse = if power_form(attenuation) {
+                    powered(inverse)
+                } else {
+                    capped(inverse)
+                };
+                w * w * inverse
             }
         }
     }
