@@ -36,6 +36,8 @@ pub trait Real:
     const ZERO: Self;
     /// 1.
     const ONE: Self;
+    /// The largest finite value.
+    const MAX: Self;
     /// Rounds an `f64` to this type.
     fn from_f64(x: f64) -> Self;
     /// Widens (or keeps) this value as an `f64`.
@@ -45,6 +47,7 @@ pub trait Real:
 impl Real for f32 {
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
+    const MAX: Self = f32::MAX;
     #[inline(always)]
     fn from_f64(x: f64) -> Self {
         x as f32
@@ -58,6 +61,7 @@ impl Real for f32 {
 impl Real for f64 {
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
+    const MAX: Self = f64::MAX;
     #[inline(always)]
     fn from_f64(x: f64) -> Self {
         x

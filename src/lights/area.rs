@@ -65,6 +65,9 @@ pub(crate) mod sealed {
         fn lightlets(&self) -> Lightlets;
         /// The light moved to `location` (for [`Lightlets::Moved`]).
         fn moved_to(&self, location: [f64; 3]) -> Self;
+        /// The attenuation at `point` of the light moved to `location`,
+        /// and the unit vector towards it (for [`Lightlets::Moved`]).
+        fn moved_at(&self, location: [f64; 3], point: Self::Point) -> (Self::Real, Self::Point);
         /// A point as an array.
         fn xyz(point: Self::Point) -> [Self::Real; 3];
         /// An array as a point.
@@ -101,7 +104,7 @@ pub trait AreaSource: Attenuation + Clone + Sealed {}
 /// (`$lightlets`, with the light as `$l`) and how one is made
 /// (`$moved`, with the light as `$m` and the lightlet's position `$at`).
 macro_rules! area_source {
-    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr, |$m:ident, $at:ident| $moved:expr) => {
+    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr, |$m:ident, $at:ident| $moved:expr, |$n:ident, $to:ident, $p:ident| $moved_at:expr) => {
         impl AreaSource for crate::$Light {}
         impl Sealed for crate::$Light {
             fn centre(&self) -> [f64; 3] {
@@ -114,6 +117,10 @@ macro_rules! area_source {
             fn moved_to(&self, $at: [f64; 3]) -> Self {
                 let $m = self;
                 $moved
+            }
+            fn moved_at(&self, $to: [f64; 3], $p: glam::$V) -> (Self::Real, glam::$V) {
+                let $n = self;
+                $moved_at
             }
             fn xyz(point: glam::$V) -> [Self::Real; 3] {
                 point.to_array()
@@ -149,7 +156,13 @@ macro_rules! area_source {
 /// Spot and point lights: a lightlet is the light moved.
 macro_rules! located_source {
     ($($Light:ident, $V:ident);*) => {$(
-        area_source!($Light, $V, |_l| Lightlets::Moved, |l, at| crate::$Light::moved_to(l, at));
+        area_source!(
+            $Light,
+            $V,
+            |_l| Lightlets::Moved,
+            |l, at| crate::$Light::moved_to(l, at),
+            |l, at, p| crate::$Light::moved_at(l, at, p)
+        );
     )*};
 }
 located_source!(SpotLight, Vec3; DSpotLight, DVec3; PointLight, Vec3; DPointLight, DVec3);
@@ -166,7 +179,8 @@ macro_rules! cylinder_source {
                 axis: l.exact_model().axis,
                 faded: l.exact_model().fade.kind != FadeKind::None,
             },
-            |l, _at| *l
+            |l, _at| *l,
+            |l, _at, p| (l.intensity(p), l.light_direction(p))
         );
     )*};
 }
@@ -485,9 +499,8 @@ impl<L: AreaSource> AreaLight<L> {
         let lightlet = self.position(o);
         match self.lightlets {
             Lightlets::Moved => {
-                let moved = self.light.moved_to(lightlet);
-                let towards = L::xyz(moved.light_direction(point)).map(Real::to_f64);
-                (moved.intensity(point), towards)
+                let (a, towards) = self.light.moved_at(lightlet, point);
+                (a, L::xyz(towards).map(Real::to_f64))
             }
             Lightlets::Cylinder { point_at, .. } => {
                 let towards =
@@ -506,7 +519,7 @@ impl<L: AreaSource> AreaLight<L> {
     fn lightlet_attenuation(&self, point: L::Point, o: [f64; 3]) -> L::Real {
         let lightlet = self.position(o);
         match self.lightlets {
-            Lightlets::Moved => self.light.moved_to(lightlet).intensity(point),
+            Lightlets::Moved => self.light.moved_at(lightlet, point).0,
             Lightlets::Cylinder { .. } => self.cylinder_lightlet(point, lightlet),
         }
     }
@@ -719,7 +732,8 @@ impl<L: AreaSource> AreaLight<L> {
     /// to it, for spot and point lights; for a cylinder light, whose light
     /// is parallel, from `point_at` towards the lightlet, over the
     /// distance to the lightlet's plane. For a renderer's `visible`. The
-    /// zero vector and length 0 for a non-finite point or lightlet.
+    /// zero vector and length 0 for a non-finite point or lightlet; a
+    /// length beyond the float type saturates at its largest value.
     pub fn shadow_ray(&self, point: L::Point, lightlet: L::Point) -> (L::Point, L::Real) {
         let p = L::xyz(point).map(Real::to_f64);
         let c = L::xyz(lightlet).map(Real::to_f64);
@@ -737,7 +751,13 @@ impl<L: AreaSource> AreaLight<L> {
                 (d, dot(sub(c, p), d))
             }
         };
-        let len = if len.is_finite() { len } else { 0.0 };
+        // Beyond the type's range (points near its largest values), the
+        // length saturates at the largest value.
+        let len = if len.is_finite() {
+            len.min(L::Real::MAX.to_f64())
+        } else {
+            0.0
+        };
         (L::point(dir.map(L::Real::from_f64)), L::Real::from_f64(len))
     }
 }

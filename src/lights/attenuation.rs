@@ -186,6 +186,20 @@ macro_rules! option_setters {
 }
 pub(crate) use option_setters;
 
+/// A light's models moved to `location`: rounded once to the light's
+/// type, and the robust path given the same location as the kernels.
+macro_rules! moved_models {
+    ($light:expr, $location:expr) => {{
+        use crate::real::Real;
+        let rounded = $location.map(Real::from_f64);
+        let (mut model, mut exact) = ($light.model, $light.exact);
+        model.location = rounded;
+        exact.location = rounded.map(Real::to_f64);
+        (model, exact)
+    }};
+}
+pub(crate) use moved_models;
+
 /// The methods every light has besides its shape's getters: the option
 /// getters and the evaluation methods, and the [`Attenuation`]
 /// implementation forwarding to them. The light has fields `given` (its
@@ -262,15 +276,29 @@ macro_rules! light_methods {
             /// fade kept: a lightlet of an [`AreaLight`](crate::AreaLight).
             #[allow(dead_code)] // cylinder lightlets keep the centre's cylinder
             pub(crate) fn moved_to(&self, location: [f64; 3]) -> Self {
-                use crate::real::Real;
-                // Rounded once to the light's type, and the robust path
-                // given the same location as the kernels.
-                let rounded = location.map(<$F>::from_f64);
                 let mut light = *self;
-                light.model.location = rounded;
-                light.exact.location = rounded.map(<$F>::to_f64);
-                light.given.location = glam::$V::from_array(rounded);
+                (light.model, light.exact) =
+                    crate::lights::attenuation::moved_models!(self, location);
+                light.given.location = glam::$V::from_array(light.model.location);
                 light
+            }
+
+            /// The attenuation at `point`, and the unit vector from it
+            /// towards the light, of this light moved to `location` (see
+            /// [`moved_to`](Self::moved_to)), without a copy of the light.
+            #[allow(dead_code)] // cylinder lightlets keep the centre's cylinder
+            pub(crate) fn moved_at(&self, location: [f64; 3], point: glam::$V) -> ($F, glam::$V) {
+                let (model, exact) = crate::lights::attenuation::moved_models!(self, location);
+                let p = point.to_array();
+                let a = crate::batch::kernel::intensity_at(&model, &exact, p);
+                let towards = crate::batch::kernel::Towards::Location {
+                    location: model.location,
+                    exact: exact.location,
+                };
+                (
+                    a,
+                    glam::$V::from_array(crate::batch::kernel::direction(&towards, p)),
+                )
             }
         }
 
