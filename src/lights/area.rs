@@ -733,7 +733,9 @@ impl<L: AreaSource> AreaLight<L> {
     /// is parallel, from `point_at` towards the lightlet, over the
     /// distance to the lightlet's plane. For a renderer's `visible`. The
     /// zero vector and length 0 for a non-finite point or lightlet; a
-    /// length beyond the float type saturates at its largest value.
+    /// length beyond the float type saturates at its largest value. (For
+    /// a cylinder light the length is negative behind the lightlet's
+    /// plane, where POV-Ray's shadow ray meets nothing.)
     pub fn shadow_ray(&self, point: L::Point, lightlet: L::Point) -> (L::Point, L::Real) {
         let p = L::xyz(point).map(Real::to_f64);
         let c = L::xyz(lightlet).map(Real::to_f64);
@@ -753,8 +755,9 @@ impl<L: AreaSource> AreaLight<L> {
         };
         // Beyond the type's range (points near its largest values), the
         // length saturates at the largest value.
+        let largest = L::Real::MAX.to_f64();
         let len = if len.is_finite() {
-            len.min(L::Real::MAX.to_f64())
+            len.clamp(-largest, largest)
         } else {
             0.0
         };
