@@ -692,21 +692,24 @@ impl<L: AreaSource> AreaLight<L> {
         let Some(n) = unit_normal(L::xyz(normal).map(Real::to_f64)) else {
             return L::Real::ZERO;
         };
-        L::Real::from_f64(self.lit(point, n, EPSILON, &mut jitter))
+        // A cosine of unit vectors is at most 1 but for their rounding (an
+        // f32 light's direction is unit to a few ulps).
+        L::Real::from_f64(self.lit(point, n, [EPSILON, 1.0], &mut jitter))
     }
 
     /// The mean over the lightlets (the centre alone without
     /// `area_illumination`) of `A_k · N·L_k`, counting only `N·L_k >=
-    /// min_cos`, for a normal `n` as given.
+    /// min_cos` and taking it as at most `max_cos`, for a normal `n` as
+    /// given.
     fn lit(
         &self,
         point: L::Point,
         n: [f64; 3],
-        min_cos: f64,
+        [min_cos, max_cos]: [f64; 2],
         jitter: &mut impl FnMut(usize, usize) -> [L::Real; 2],
     ) -> f64 {
         let lit = |a: L::Real, towards: [f64; 3]| {
-            let nl = dot(n, towards);
+            let nl = dot(n, towards).min(max_cos);
             let a = a.to_f64();
             if nl >= min_cos && a > 0.0 {
                 a * nl
@@ -845,7 +848,9 @@ impl<L: AreaSource> AreaLight<L> {
     pub(crate) fn weight(&self, point: L::Point, normal: Option<[f64; 3]>) -> f64 {
         match normal {
             None => self.intensity(point).to_f64(),
-            Some(n) => self.lit(point, n, f64::MIN_POSITIVE, &mut |_, _| [L::Real::ZERO; 2]),
+            Some(n) => self.lit(point, n, [f64::MIN_POSITIVE, f64::INFINITY], &mut |_, _| {
+                [L::Real::ZERO; 2]
+            }),
         }
     }
 
@@ -872,9 +877,12 @@ impl<L: AreaSource> AreaLight<L> {
             for i in 0..xs.len() {
                 let n = [normals[0][i], normals[1][i], normals[2][i]].map(Real::to_f64);
                 let point = L::point([xs[i], ys[i], zs[i]]);
-                let lit = L::Real::from_f64(
-                    self.lit(point, n, f64::MIN_POSITIVE, &mut |_, _| [L::Real::ZERO; 2]),
-                );
+                let lit = L::Real::from_f64(self.lit(
+                    point,
+                    n,
+                    [f64::MIN_POSITIVE, f64::INFINITY],
+                    &mut |_, _| [L::Real::ZERO; 2],
+                ));
                 ar[i] = ar[i] + color[0] * lit;
                 ag[i] = ag[i] + color[1] * lit;
                 ab[i] = ab[i] + color[2] * lit;
