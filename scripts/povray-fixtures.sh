@@ -18,6 +18,13 @@ set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 povray=${POVRAY:-povray}
+# POV-Ray 3.7 is Debian's `povray` package (3.7.0.10 here): installed on
+# first use where apt-get is available, as the other oracles' scripts
+# install theirs from PyPI.
+if ! command -v "$povray" >/dev/null && [ "$povray" = povray ] && command -v apt-get >/dev/null; then
+    sudo=$([ "$(id -u)" = 0 ] || echo sudo)
+    $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq povray
+fi
 command -v "$povray" >/dev/null || { echo "povray not found (set POVRAY=...)" >&2; exit 1; }
 command -v python3 >/dev/null || { echo "python3 not found" >&2; exit 1; }
 "$povray" --version 2>&1 | grep -q 'POV-Ray 3\.7' ||
