@@ -3,9 +3,9 @@
 //! `area_light` item does.
 //!
 //! A lightlet is the light moved by an offset in the plane of the two
-//! axes; it keeps the light's axis, profile and fade. So every lightlet is
-//! an evaluation of the light's own kernels at a moved point: `A_k(X) =
-//! A(X − o_k)` for spot and point lights. A cylinder lightlet keeps the
+//! axes; it keeps the light's axis, profile and fade. So every spot or
+//! point lightlet is an evaluation of the light's own kernels with its
+//! model's location moved to the lightlet. A cylinder lightlet keeps the
 //! centre's cylinder (POV-Ray tests the cone from the centre) and only its
 //! fade distance is the lightlet's own: the projection of `X − C_k` on the
 //! direction from `C_k` to `point_at`, which the lightlet reaches by
@@ -16,6 +16,7 @@
 use super::attenuation::{points_as_soa, Attenuation};
 use crate::error::{batch_lengths, same_lengths, Error};
 use crate::models::fade::FadeKind;
+use crate::models::vector::{cross, dot, norm, sub};
 use crate::real::Real;
 
 /// POV-Ray's `adaptive` level when a scene leaves it out: deep enough that
@@ -63,11 +64,14 @@ pub(crate) mod sealed {
         fn centre(&self) -> [f64; 3];
         /// How the lightlets differ from the light.
         fn lightlets(&self) -> Lightlets;
-        /// The light moved to `location` (for [`Lightlets::Moved`]).
+        /// The light moved to `location` (asked only for
+        /// [`Lightlets::Moved`]).
         fn moved_to(&self, location: [f64; 3]) -> Self;
         /// The attenuation at `point` of the light moved to `location`,
         /// and the unit vector towards it (for [`Lightlets::Moved`]).
         fn moved_at(&self, location: [f64; 3], point: Self::Point) -> (Self::Real, Self::Point);
+        /// The attenuation alone of [`moved_at`](Self::moved_at).
+        fn moved_intensity(&self, location: [f64; 3], point: Self::Point) -> Self::Real;
         /// A point as an array.
         fn xyz(point: Self::Point) -> [Self::Real; 3];
         /// An array as a point.
@@ -101,10 +105,10 @@ use sealed::{Lightlets, Sealed};
 pub trait AreaSource: Attenuation + Clone + Sealed {}
 
 /// [`AreaSource`] for one light type: how its lightlets differ from it
-/// (`$lightlets`, with the light as `$l`) and how one is made
-/// (`$moved`, with the light as `$m` and the lightlet's position `$at`).
+/// (`$lightlets`, with the light as `$l`); the rest forwards to the
+/// light's own methods.
 macro_rules! area_source {
-    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr, |$m:ident, $at:ident| $moved:expr, |$n:ident, $to:ident, $p:ident| $moved_at:expr) => {
+    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr) => {
         impl AreaSource for crate::$Light {}
         impl Sealed for crate::$Light {
             fn centre(&self) -> [f64; 3] {
@@ -114,13 +118,14 @@ macro_rules! area_source {
                 let $l = self;
                 $lightlets
             }
-            fn moved_to(&self, $at: [f64; 3]) -> Self {
-                let $m = self;
-                $moved
+            fn moved_to(&self, location: [f64; 3]) -> Self {
+                crate::$Light::moved_to(self, location)
             }
-            fn moved_at(&self, $to: [f64; 3], $p: glam::$V) -> (Self::Real, glam::$V) {
-                let $n = self;
-                $moved_at
+            fn moved_at(&self, location: [f64; 3], point: glam::$V) -> (Self::Real, glam::$V) {
+                crate::$Light::moved_at(self, location, point)
+            }
+            fn moved_intensity(&self, location: [f64; 3], point: glam::$V) -> Self::Real {
+                crate::$Light::moved_intensity(self, location, point)
             }
             fn xyz(point: glam::$V) -> [Self::Real; 3] {
                 point.to_array()
@@ -156,19 +161,13 @@ macro_rules! area_source {
 /// Spot and point lights: a lightlet is the light moved.
 macro_rules! located_source {
     ($($Light:ident, $V:ident);*) => {$(
-        area_source!(
-            $Light,
-            $V,
-            |_l| Lightlets::Moved,
-            |l, at| crate::$Light::moved_to(l, at),
-            |l, at, p| crate::$Light::moved_at(l, at, p)
-        );
+        area_source!($Light, $V, |_l| Lightlets::Moved);
     )*};
 }
 located_source!(SpotLight, Vec3; DSpotLight, DVec3; PointLight, Vec3; DPointLight, DVec3);
 
-/// Cylinder lights: a lightlet keeps the centre's cylinder, so it is never
-/// moved.
+/// Cylinder lights: a lightlet keeps the centre's cylinder, so the
+/// `moved_*` methods are never asked of them.
 macro_rules! cylinder_source {
     ($($Light:ident, $V:ident);*) => {$(
         area_source!(
@@ -178,9 +177,7 @@ macro_rules! cylinder_source {
                 point_at: l.point_at().to_array().map(f64::from),
                 axis: l.exact_model().axis,
                 faded: l.exact_model().fade.kind != FadeKind::None,
-            },
-            |l, _at| *l,
-            |l, _at, p| (l.intensity(p), l.light_direction(p))
+            }
         );
     )*};
 }
@@ -280,7 +277,7 @@ impl<L: AreaSource> AreaLight<L> {
         let centre = light.centre();
         // Jitter and `orient` keep every lightlet within twice the axes'
         // summed length of the centre.
-        let reach = 2.0 * (length(axis1) + length(axis2));
+        let reach = 2.0 * (norm(axis1) + norm(axis2));
         let fits = |c: f64| {
             L::Real::from_f64(libm::fabs(c) + reach)
                 .to_f64()
@@ -289,7 +286,7 @@ impl<L: AreaSource> AreaLight<L> {
         if !centre.iter().all(|c| fits(*c)) {
             return Err(Error::NonFinite {
                 parameter: "axis1",
-                value: length(axis1) + length(axis2),
+                value: norm(axis1) + norm(axis2),
             });
         }
         Ok(AreaLight {
@@ -421,8 +418,24 @@ impl<L: AreaSource> AreaLight<L> {
     /// axes unturned.
     pub fn lightlet(&self, point: L::Point, u: usize, v: usize, jitter: [L::Real; 2]) -> L::Point {
         let axes = self.axes_at(L::xyz(point).map(Real::to_f64));
-        let o = self.offset(&axes, u, v, jitter.map(Real::to_f64));
-        L::point([0, 1, 2].map(|i| L::Real::from_f64(self.centre[i] + o[i])))
+        self.lightlet_point(&axes, u, v, jitter)
+    }
+
+    /// Lightlet `(u, v)`'s position in the light's point type, for the
+    /// axes of one shading point: what `lightlet` returns and `shadow`
+    /// hands to `visible`.
+    fn lightlet_point(&self, axes: &Axes, u: usize, v: usize, jitter: [L::Real; 2]) -> L::Point {
+        let o = self.offset(axes, u, v, jitter.map(Real::to_f64));
+        L::point(self.position(o).map(L::Real::from_f64))
+    }
+
+    /// The unjittered lightlets' positions in POV-Ray's order (`v` outer),
+    /// for a grid whose axes do not turn (without `orient`).
+    fn fixed_positions(&self) -> impl Iterator<Item = [f64; 3]> + '_ {
+        let axes = self.axes_at([0.0; 3]);
+        (0..self.size2 as usize)
+            .flat_map(move |v| (0..self.size1 as usize).map(move |u| (u, v)))
+            .map(move |(u, v)| self.position(self.offset(&axes, u, v, [0.0; 2])))
     }
 
     /// The axes for a shading point: as given, or turned by `orient` to
@@ -450,7 +463,7 @@ impl<L: AreaSource> AreaLight<L> {
         } else {
             [0.0, 0.0, 1.0]
         };
-        let len = length(self.axis1);
+        let len = norm(self.axis1);
         let axis1 = unit(cross(d, helper));
         let axis2 = unit(cross(d, axis1));
         Axes {
@@ -519,7 +532,7 @@ impl<L: AreaSource> AreaLight<L> {
     fn lightlet_attenuation(&self, point: L::Point, o: [f64; 3]) -> L::Real {
         let lightlet = self.position(o);
         match self.lightlets {
-            Lightlets::Moved => self.light.moved_at(lightlet, point).0,
+            Lightlets::Moved => self.light.moved_intensity(lightlet, point),
             Lightlets::Cylinder { .. } => self.cylinder_lightlet(point, lightlet),
         }
     }
@@ -621,7 +634,6 @@ impl<L: AreaSource> AreaLight<L> {
         // it is added, large enough that moving the light is nothing.
         const BLOCK: usize = 1024;
         let mut one = [L::Real::ZERO; BLOCK];
-        let axes = self.axes_at([0.0; 3]);
         let count = self.count();
         for begin in (0..xs.len()).step_by(BLOCK) {
             let end = (begin + BLOCK).min(xs.len());
@@ -629,15 +641,12 @@ impl<L: AreaSource> AreaLight<L> {
             let (sum, one) = (&mut out[begin..end], &mut one[..end - begin]);
             sum.fill(L::Real::ZERO);
             // POV-Ray's order, as in `intensity`.
-            for v in 0..self.size2 as usize {
-                for u in 0..self.size1 as usize {
-                    let lightlet = self.position(self.offset(&axes, u, v, [0.0; 2]));
-                    self.light
-                        .moved_to(lightlet)
-                        .intensity_batch(x, y, z, one)?;
-                    for (s, &a) in sum.iter_mut().zip(one.iter()) {
-                        *s = *s + a;
-                    }
+            for lightlet in self.fixed_positions() {
+                self.light
+                    .moved_to(lightlet)
+                    .intensity_batch(x, y, z, one)?;
+                for (s, &a) in sum.iter_mut().zip(one.iter()) {
+                    *s = *s + a;
                 }
             }
             for s in sum.iter_mut() {
@@ -791,23 +800,6 @@ impl<L: AreaSource> Attenuation for AreaLight<L> {
     }
 }
 
-/// Vector helpers in `f64`.
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn length(a: [f64; 3]) -> f64 {
-    libm::sqrt(dot(a, a))
-}
 /// `n` normalised, through a power-of-two scaling so that no length
 /// overflows or underflows; `None` for zero and non-finite normals.
 fn unit_normal(n: [f64; 3]) -> Option<[f64; 3]> {
@@ -816,8 +808,9 @@ fn unit_normal(n: [f64; 3]) -> Option<[f64; 3]> {
     }
     crate::models::vector::unit_direction([0.0; 3], n)
 }
+/// `a / |a|`, or `a` itself if it is zero.
 fn unit(a: [f64; 3]) -> [f64; 3] {
-    let len = length(a);
+    let len = norm(a);
     if len > 0.0 {
         a.map(|c| c / len)
     } else {
@@ -833,9 +826,9 @@ impl<L: AreaSource> AreaLight<L> {
     /// (1.001 with the circular mapping's shift), times the axes' lengths
     /// (both `|axis1|` with `orient`), widened by 2^-20 for rounding.
     pub(crate) fn extent(&self) -> f64 {
-        let along = |axis: [f64; 3], size: u32| if size > 1 { length(axis) } else { 0.0 };
+        let along = |axis: [f64; 3], size: u32| if size > 1 { norm(axis) } else { 0.0 };
         let reach = if self.orient {
-            2.0 * length(self.axis1)
+            2.0 * norm(self.axis1)
         } else {
             along(self.axis1, self.size1) + along(self.axis2, self.size2)
         };
@@ -891,15 +884,10 @@ impl<L: AreaSource> AreaLight<L> {
         }
         let count = self.count();
         let share = color.map(|c| c / count);
-        let axes = self.axes_at([0.0; 3]);
-        for v in 0..self.size2 as usize {
-            for u in 0..self.size1 as usize {
-                let moved = self
-                    .light
-                    .moved_to(self.position(self.offset(&axes, u, v, [0.0; 2])));
-                moved.attenuate_soa(xs, ys, zs, a);
-                moved.accumulate_soa(share, a, points, normals, [&mut *ar, &mut *ag, &mut *ab]);
-            }
+        for lightlet in self.fixed_positions() {
+            let moved = self.light.moved_to(lightlet);
+            moved.attenuate_soa(xs, ys, zs, a);
+            moved.accumulate_soa(share, a, points, normals, [&mut *ar, &mut *ag, &mut *ab]);
         }
     }
 
@@ -994,11 +982,9 @@ impl<L: AreaSource> AreaLight<L> {
             grid: std::vec![None; self.lightlet_count()],
             scale,
             sample: |u: usize, v: usize| {
-                let o = self.offset(&axes, u, v, jitter(u, v).map(Real::to_f64));
-                let at = [0, 1, 2].map(|i| L::Real::from_f64(self.centre[i] + o[i]));
+                let at = self.lightlet_point(&axes, u, v, jitter(u, v));
                 // A non-finite filter colour from the caller counts as 0.
-                visible(L::point(at))
-                    .map(|c| Some(c.to_f64()).filter(|c| c.is_finite()).unwrap_or(0.0))
+                visible(at).map(|c| Some(c.to_f64()).filter(|c| c.is_finite()).unwrap_or(0.0))
             },
             size2: self.size2 as usize,
             adaptive: self.adaptive,

@@ -274,7 +274,6 @@ macro_rules! light_methods {
         impl $Light {
             /// The same light moved to `location`, its axis, profile and
             /// fade kept: a lightlet of an [`AreaLight`](crate::AreaLight).
-            #[allow(dead_code)] // cylinder lightlets keep the centre's cylinder
             pub(crate) fn moved_to(&self, location: [f64; 3]) -> Self {
                 let mut light = *self;
                 (light.model, light.exact) =
@@ -286,7 +285,6 @@ macro_rules! light_methods {
             /// The attenuation at `point`, and the unit vector from it
             /// towards the light, of this light moved to `location` (see
             /// [`moved_to`](Self::moved_to)), without a copy of the light.
-            #[allow(dead_code)] // cylinder lightlets keep the centre's cylinder
             pub(crate) fn moved_at(&self, location: [f64; 3], point: glam::$V) -> ($F, glam::$V) {
                 let (model, exact) = crate::lights::attenuation::moved_models!(self, location);
                 let p = point.to_array();
@@ -299,6 +297,12 @@ macro_rules! light_methods {
                     a,
                     glam::$V::from_array(crate::batch::kernel::direction(&towards, p)),
                 )
+            }
+
+            /// The attenuation alone of [`moved_at`](Self::moved_at).
+            pub(crate) fn moved_intensity(&self, location: [f64; 3], point: glam::$V) -> $F {
+                let (model, exact) = crate::lights::attenuation::moved_models!(self, location);
+                crate::batch::kernel::intensity_at(&model, &exact, point.to_array())
             }
         }
 

@@ -13,6 +13,30 @@ pub(crate) fn finite3(names: [&'static str; 3], v: [f64; 3]) -> Result<[f64; 3],
     ])
 }
 
+/// `a · b`.
+pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// `a − b`.
+pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// `a × b`.
+pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// `|a|`, as `√(a · a)`.
+pub(crate) fn norm(a: [f64; 3]) -> f64 {
+    libm::sqrt(dot(a, a))
+}
+
 /// The unit vector from `from` towards `to`, for any finite inputs: the
 /// robust paths' [`scaled_offset`] already takes overflowing differences at
 /// half scale and rescales by a power of two, so neither huge nor tiny

@@ -11,23 +11,13 @@
 //! guesses of `u` make the test close to exact. Cylinders are tested the
 //! same way, with a plane parallel to the axis.
 
+use crate::models::vector::{dot, norm, sub};
+
 /// An axis-aligned box, `min <= max` in every axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Aabb {
     pub(crate) min: [f64; 3],
     pub(crate) max: [f64; 3],
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    libm::sqrt(dot(a, a))
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// `v / |v|`, or `None` for the zero vector.

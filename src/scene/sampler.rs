@@ -49,6 +49,7 @@ use super::bvh::{Bound, FlatNode};
 use super::light::SceneLight;
 use super::reach::{Reach, Shape};
 use crate::models::fade::{FadeKind, FadeModel};
+use crate::models::vector::dot;
 use crate::real::Real;
 
 /// The weight every node and light keeps, relative to its luminance.
@@ -470,10 +471,6 @@ impl Shading {
         });
         Some(Shading { point, normal })
     }
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// `cos(max(0, θ − β))` from `cos θ` and `sin β`, `cos β` (`β` in
