@@ -1801,3 +1801,60 @@ fn sample_light_at_takes_normals_of_any_length() {
         assert_eq!((id, p), (ids[0], above), "normal {up:?}");
     }
 }
+
+/// Fuzz finding 8: the culling's squares overflowed `f64` for a light or
+/// point beyond about `1.3e154` from the other, and `shade_points` dropped
+/// lights that light the point. The expected values are geometry: a spot
+/// lights its own axis with 1, a point light without fade lights
+/// everything with 1, and the normals face the lights (`N·L = 1`).
+#[test]
+fn shade_points_keeps_lights_beyond_the_square_root_of_f64_max() {
+    use spotlight::glam::DVec3;
+    use spotlight::{DPointLight, DSpotLight};
+    enum Far {
+        Spot(DVec3, DVec3),
+        Point(DVec3),
+    }
+    let far = 2.7e154;
+    let cases = [
+        (
+            Far::Spot(DVec3::new(-far, 0.0, 0.0), DVec3::ZERO),
+            DVec3::ZERO,
+        ),
+        (
+            Far::Spot(DVec3::ZERO, DVec3::new(-1.0, 0.0, 0.0)),
+            DVec3::new(-far, 0.0, 0.0),
+        ),
+        (Far::Point(DVec3::new(far, 0.0, 0.0)), DVec3::ZERO),
+        (
+            Far::Point(DVec3::new(1e300, 0.0, 0.0)),
+            DVec3::new(-1e300, 0.0, 0.0),
+        ),
+    ];
+    for (light, point) in cases {
+        let mut set = DLightSet::new();
+        let location = match light {
+            Far::Spot(at, to) => {
+                set.push(
+                    DSpotLight::new(at, to, 10.0, 20.0, 0.0).unwrap(),
+                    DVec3::ONE,
+                )
+                .unwrap();
+                at
+            }
+            Far::Point(at) => {
+                set.push(DPointLight::new(at).unwrap(), DVec3::ONE).unwrap();
+                at
+            }
+        };
+        // Scaled first: glam's `normalize` squares the components.
+        let normal = ((location - point) * 1e-300).normalize();
+        let mut out = [DVec3::ZERO];
+        set.shade_points(&[point], &[normal], &mut out).unwrap();
+        assert!(
+            (out[0] - DVec3::ONE).abs().max_element() < 1e-12,
+            "light at {location:?}, point {point:?}: {:?}",
+            out[0]
+        );
+    }
+}

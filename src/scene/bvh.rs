@@ -39,6 +39,22 @@ const MIN_NODE_ANGLE: f64 = 9.5367431640625e-7;
 /// [`Bound::merge`]).
 const ACOS_SLACK: f64 = 3e-8;
 
+/// Beyond this (`2^500`) a culling test's squares could overflow `f64`: a
+/// query this far from a light's apexes, or a ball this wide, is kept
+/// without a test (fuzz finding 8). Nothing a scene holds is that far;
+/// shading such points runs the lights' own robust paths.
+const UNTESTED: f64 = 3.273390607896142e150;
+
+/// Whether `v` or `radius` is beyond [`UNTESTED`], or NaN.
+fn beyond_squares(v: [f64; 3], radius: f64) -> bool {
+    !(v.iter().all(|c| libm::fabs(*c) <= UNTESTED) && radius <= UNTESTED)
+}
+
+/// Whether any corner of `d` is beyond [`UNTESTED`].
+fn box_beyond_squares(d: &Aabb) -> bool {
+    beyond_squares(d.min, 0.0) || beyond_squares(d.max, 0.0)
+}
+
 /// A node's bounds on every reach below it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Bound {
@@ -119,6 +135,9 @@ impl Bound {
     /// Whether anything below may reach the query box `q`.
     fn may_reach(&self, q: &Aabb) -> bool {
         let d = q.minus(&self.apexes);
+        if box_beyond_squares(&d) {
+            return true;
+        }
         if d.distance2_to_origin() > self.range2 {
             return false;
         }
@@ -130,6 +149,9 @@ impl Bound {
 /// and range, tested exactly where the stand-ins allow.
 pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
     let d = q.relative_to(r.apex);
+    if box_beyond_squares(&d) {
+        return true;
+    }
     match r.shape {
         Shape::Cone { cos, .. } => {
             d.distance2_to_origin() <= r.range * r.range && cone_meets_box(r.axis, cos, &d)
@@ -150,6 +172,9 @@ pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
 /// group's lights into its tiles. Conservative.
 pub(crate) fn reach_meets_ball(r: &Reach, c: [f64; 3], radius: f64) -> bool {
     let v = [c[0] - r.apex[0], c[1] - r.apex[1], c[2] - r.apex[2]];
+    if beyond_squares(v, radius) {
+        return true;
+    }
     let dist2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     if dist2 <= radius * radius {
         return true;
@@ -201,6 +226,12 @@ fn reach_meets_lanes<V: Lanes<Real = f64>>(r: &Reach, c: [V; 3], radius: V) -> u
     let k = v[0] * w0 + v[1] * w1 + v[2] * w2;
     let range = V::splat(r.range);
     let holds_apex = V::bitmask(dist2.le(radius * radius));
+    // Lanes beyond [`UNTESTED`] are kept untested, as in the scalar test.
+    let far = V::splat(UNTESTED);
+    let size = v
+        .iter()
+        .fold(radius, |m, &c| m.max(c).max(V::splat(0.0) - c));
+    let untested = !V::bitmask(size.le(far)) & ((1 << V::WIDTH) - 1);
     let reached = match r.shape {
         Shape::Cone { cos, sin, .. } => {
             let in_range = V::bitmask((dist - radius).le(range));
@@ -235,7 +266,7 @@ fn reach_meets_lanes<V: Lanes<Real = f64>>(r: &Reach, c: [V; 3], radius: V) -> u
         }
         Shape::Sphere => V::bitmask((dist - radius).le(range)),
     };
-    holds_apex | reached
+    holds_apex | reached | untested
 }
 
 /// The ball tests of a tile's lights on its sub-tiles, all in one call to
