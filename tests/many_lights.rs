@@ -414,3 +414,39 @@ fn a_subnormal_colour_keeps_a_positive_probability() {
         assert!(q > 0.0);
     }
 }
+
+/// Fuzz finding 9: a leaf holding only black lights (colour 0) gave them a
+/// NaN `light_pmf_at` (0 over a leaf total of 0). Four lit lamps and four
+/// black ones far apart, so that the tree's median split puts each four
+/// in a leaf of their own: every black light has probability 0, the lit
+/// ones share all of it.
+#[test]
+fn black_lights_in_a_leaf_of_their_own_have_probability_zero() {
+    use spotlight::glam::DVec3;
+    use spotlight::{DLightSet, DPointLight, LightId};
+    let mut set = DLightSet::new();
+    let mut ids: Vec<(LightId, bool)> = Vec::new();
+    for i in 0..8 {
+        let lit = i < 4;
+        let x = if lit {
+            f64::from(i)
+        } else {
+            1000.0 + f64::from(i)
+        };
+        let light = DPointLight::new(DVec3::new(x, 5.0, 0.0)).unwrap();
+        let colour = if lit { DVec3::ONE } else { DVec3::ZERO };
+        ids.push((set.push(light, colour).unwrap(), lit));
+    }
+    for point in [DVec3::ZERO, DVec3::new(1003.0, 0.0, 0.0)] {
+        let mut sum = 0.0;
+        for &(id, lit) in &ids {
+            let p = set.light_pmf_at(point, DVec3::Y, id);
+            assert!(
+                if lit { p > 0.0 } else { p == 0.0 },
+                "{id:?} at {point}: {p}"
+            );
+            sum += p;
+        }
+        assert!((sum - 1.0).abs() < 1e-12, "at {point}: sum {sum}");
+    }
+}

@@ -662,7 +662,7 @@ impl Sampler {
         }
         let first = self.nodes[at as usize].first as usize;
         let id = self.order[first + pick];
-        Some((id, self.path_probability(id, prob, w[pick] / total)))
+        Some((id, self.path_probability(id, prob, share(w[pick], total))))
     }
 
     /// The probability of light `id` from its path's and its leaf's: never
@@ -708,7 +708,18 @@ impl Sampler {
             .iter()
             .position(|&i| i as usize == id)
             .expect("a light is in its leaf");
-        self.path_probability(id as u32, prob, w[j] / total)
+        self.path_probability(id as u32, prob, share(w[j], total))
+    }
+}
+
+/// A leaf light's share `w / total` of its leaf: 0 in a leaf of black
+/// lights only (whose weights are all 0), which no walk reaches (fuzz
+/// finding 9: `light_pmf_at` was NaN for them).
+fn share(w: f64, total: f64) -> f64 {
+    if total > 0.0 {
+        w / total
+    } else {
+        0.0
     }
 }
 
