@@ -89,6 +89,15 @@ pub enum Error {
     /// A light set is full: it holds `u32::MAX` lights, the most a
     /// [`LightId`](crate::LightId) can name.
     TooManyLights,
+    /// A light a set cannot take: a `parallel` spot or point light (or an
+    /// area light of one), whose reach and many-light bounds are not
+    /// built yet. Shade it beside the set, with its own methods.
+    Unsupported {
+        /// The parameter: `"parallel"`.
+        parameter: &'static str,
+        /// What cannot take it: `"LightSet"` or `"DLightSet"`.
+        by: &'static str,
+    },
 }
 
 impl PartialEq for Error {
@@ -168,6 +177,16 @@ impl PartialEq for Error {
                 },
             ) => a == b && same(*m, *o) && same(*n, *p),
             (TooManyLights, TooManyLights) => true,
+            (
+                Unsupported {
+                    parameter: p,
+                    by: b,
+                },
+                Unsupported {
+                    parameter: q,
+                    by: c,
+                },
+            ) => p == q && b == c,
             _ => false,
         }
     }
@@ -209,6 +228,9 @@ impl fmt::Display for Error {
                 write!(f, "box min.{axis} = {min} is above max.{axis} = {max}")
             }
             Error::TooManyLights => write!(f, "the light set is full ({} lights)", u32::MAX),
+            Error::Unsupported { parameter, by } => {
+                write!(f, "{by} does not take lights with {parameter} yet")
+            }
         }
     }
 }

@@ -44,7 +44,10 @@ const SHADOW_TOLERANCE: f64 = 1e-3;
 
 /// The cases the fixture set must contain: every one the script renders.
 const REQUIRED: &[&str] = &[
+    "parallel_area_spot_3x3_r3_f8_fade_d4_n2",
     "parallel_cylinder_r1_f3_fade_d4_n2",
+    "parallel_point_fade_d4_n2",
+    "parallel_spot_r10_f20_t5",
     "area_cylinder_2x5_r0.5_f2_t2",
     "area_cylinder_3x3_fade_d4_n2",
     "area_cylinder_3x3_r1_f2.5_t1.5",
@@ -78,14 +81,6 @@ const REQUIRED: &[&str] = &[
     "shadow_spot_9x9_on_a0_dim",
     "shadow_spot_9x9_on_a1",
     "shadow_spot_9x9_on_a2",
-];
-/// Cases rendered but not reproduced yet: `parallel` spot and point lights
-/// are not built (issue 21 leaves them open; see the README's "Area lights
-/// and light modifiers").
-const NOT_YET: &[&str] = &[
-    "parallel_area_spot_3x3_r3_f8_fade_d4_n2",
-    "parallel_point_fade_d4_n2",
-    "parallel_spot_r10_f20_t5",
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -301,14 +296,11 @@ macro_rules! width {
             }
 
             /// Builds the case's area light (a plain light is a 1 × 1 grid
-            /// without shadows); `None` for the cases not built yet.
-            pub(super) fn build(case: &Case) -> Option<Box<dyn Evaluate>> {
+            /// without shadows).
+            pub(super) fn build(case: &Case) -> Box<dyn Evaluate> {
                 let (a1, a2, s1, s2) =
                     case.area
                         .unwrap_or(([1.0, 0.0, 0.0], [0.0, 0.0, 1.0], 1, 1));
-                if NOT_YET.contains(&case.name.as_str()) {
-                    return None;
-                }
                 let [d, n] = case.fade.map(|x| x as $F);
                 macro_rules! finish {
                     ($light:expr) => {{
@@ -320,12 +312,21 @@ macro_rules! width {
                             .unwrap()
                             .area_illumination(case.area_illumination)
                             .adaptive(case.adaptive);
-                        Some(Box::new(area) as Box<dyn Evaluate>)
+                        Box::new(area) as Box<dyn Evaluate>
                     }};
                 }
-                let location = v(case.location);
+                // The parallel cases' location is off the grid on purpose
+                // (no cut through a pixel centre), so not exact in f32:
+                // rounded, it moves the cut by far less than a pixel.
+                let location = if case.parallel {
+                    let [x, y, z] = case.location.map(|c| c as $F);
+                    $V::new(x, y, z)
+                } else {
+                    v(case.location)
+                };
                 match case.kind {
                     Kind::Spot => finish!($Spot::builder(location, v(case.point_at.unwrap()))
+                        .parallel(case.parallel)
                         .radius(case.radius as $F)
                         .falloff(case.falloff as $F)
                         .tightness(case.tightness as $F)
@@ -344,6 +345,8 @@ macro_rules! width {
                             .unwrap())
                     }
                     Kind::Point => finish!($Point::builder(location)
+                        .point_at(v(case.point_at.unwrap_or([0.0, 0.0, 1.0])))
+                        .parallel(case.parallel)
                         .fade(d, n)
                         .fade_rule(FadeRule::PovRay37)
                         .build()
@@ -408,7 +411,7 @@ macro_rules! width {
             fn area_lights_match_povray_renders_within_16bit_quantization() {
                 let mut checked = 0;
                 for case in cases() {
-                    let Some(area) = build(&case) else { continue };
+                    let area = build(&case);
                     let (s1, s2) = case.area.map_or((1, 1), |a| (a.2, a.3));
                     let lightlets = if case.area_illumination {
                         (s1 * s2) as usize
@@ -443,9 +446,7 @@ macro_rules! width {
             #[test]
             fn batch_intensity_equals_the_scalar() {
                 for case in cases() {
-                    if let Some(area) = build(&case) {
-                        area.batch_matches_scalar(&case);
-                    }
+                    build(&case).batch_matches_scalar(&case);
                 }
             }
         }
@@ -474,20 +475,10 @@ width!(
 #[test]
 fn fixture_set_contains_the_required_cases() {
     let names: Vec<String> = cases().into_iter().map(|c| c.name).collect();
-    for required in REQUIRED.iter().chain(NOT_YET) {
+    for required in REQUIRED {
         assert!(
             names.iter().any(|n| n == required),
             "missing fixture {required}"
-        );
-    }
-    // Every parallel spot or point case is in NOT_YET, and only those.
-    for case in cases() {
-        let pending = case.parallel && case.kind != Kind::Cylinder;
-        assert_eq!(
-            pending,
-            NOT_YET.contains(&case.name.as_str()),
-            "{}",
-            case.name
         );
     }
 }

@@ -561,7 +561,9 @@ macro_rules! peer_spot_type {
             /// parameters are an inverse square without a range window
             /// where the renderer allows that, else with its range at
             /// `1e15` (decay 2 where the renderer has one); match POV-Ray's
-            /// fade with [`FadeMatch`](crate::compat::FadeMatch). Takes a
+            /// fade with [`FadeMatch`](crate::compat::FadeMatch). A
+            /// `parallel` light's beam is not carried over (the renderers'
+            /// spot lights have none): the fit is of its cone. Takes a
             /// fraction of a second.
             pub fn from_pov(pov: &crate::$Pov) -> crate::compat::Fitted<Self> {
                 use crate::compat::{canonical_peer, canonical_pov, cone_of, measured, peer_cone};

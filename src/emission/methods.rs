@@ -58,6 +58,16 @@ macro_rules! record {
 macro_rules! spot_methods {
     ($Light:ident, $F:ident, $V:ident, $Emission:ident) => {
         impl $Light {
+            /// The power in `f64`: 0 for a `parallel` light (see
+            /// [`power`](Self::power)).
+            fn emitted(&self) -> f64 {
+                if self.is_parallel() {
+                    0.0
+                } else {
+                    self.emission().power()
+                }
+            }
+
             /// The light's total emission: the integral of its attenuation
             /// over the sphere of directions, in steradians, without the
             /// distance fade (which depends on where the light arrives, not
@@ -69,7 +79,10 @@ macro_rules! spot_methods {
             /// normal number (`f32::MIN_POSITIVE`, `f64::MIN_POSITIVE`)
             /// emits nothing: `power()` is 0, and so are every density and
             /// every ray's weight, as for radius and falloff 0 (its
-            /// densities would overflow the type).
+            /// densities would overflow the type). So does a `parallel`
+            /// light: its beam has no cone, and its power no finite value
+            /// without the scene's extent (a renderer treats it as a
+            /// directional light).
             ///
             /// ```
             /// use spotlight::{glam::Vec3, SpotLight};
@@ -81,7 +94,8 @@ macro_rules! spot_methods {
             /// # Ok::<(), spotlight::Error>(())
             /// ```
             pub fn power(&self) -> $F {
-                let power = self.power_in_type(self.emission().power());
+                // (The power as `f64`: `emitted`.)
+                let power = self.power_in_type(self.emitted());
                 <$F as Real>::from_f64(power.reported())
             }
 
@@ -123,7 +137,7 @@ macro_rules! spot_methods {
                     model.location,
                     direction,
                     drawn.profile,
-                    self.power_in_type(e.power())
+                    self.power_in_type(self.emitted())
                 )
             }
 
@@ -142,7 +156,7 @@ macro_rules! spot_methods {
                         // v = 1 − k/|d| = |d × n|² / (|d|(|d| + k)).
                         let len = libm::sqrt(len2);
                         let profile = e.profile(cross2 / (len * (len + k)));
-                        self.power_in_type(e.power()).density(profile)
+                        self.power_in_type(self.emitted()).density(profile)
                     }
                     _ => 0.0,
                 };
@@ -259,9 +273,22 @@ macro_rules! point_methods {
         impl $Light {
             /// The light's total emission, `4π` steradians: its
             /// attenuation is 1 in every direction (without the distance
-            /// fade, which depends on where the light arrives).
+            /// fade, which depends on where the light arrives). 0 for a
+            /// `parallel` light, whose power has no finite value without the
+            /// scene's extent (a renderer treats it as a directional
+            /// light): it then emits nothing, and its rays have density and
+            /// weight 0.
             pub fn power(&self) -> $F {
-                <$F as Real>::from_f64(FOUR_PI)
+                <$F as Real>::from_f64(self.power_in_type(self.emitted()).reported())
+            }
+
+            /// The power in `f64`: 0 for a `parallel` light.
+            fn emitted(&self) -> f64 {
+                if self.is_parallel() {
+                    0.0
+                } else {
+                    FOUR_PI
+                }
             }
 
             /// A direction distributed uniformly over the sphere: `u[0]`
@@ -278,14 +305,17 @@ macro_rules! point_methods {
                     self.exact_model().location,
                     direction,
                     1.0,
-                    self.power_in_type(FOUR_PI)
+                    self.power_in_type(self.emitted())
                 )
             }
 
-            /// `1/(4π)` for any nonzero finite `direction`, else 0.
+            /// `1/(4π)` for any nonzero finite `direction`, else 0 (and 0
+            /// for a `parallel` light).
             pub fn emission_pdf(&self, direction: glam::$V) -> $F {
                 let d = direction.to_array().map(<$F as Real>::to_f64);
-                let pdf = if offset_squares([0.0; 3], d, [0.0, 0.0, 1.0]).is_some() {
+                let pdf = if !self.is_parallel()
+                    && offset_squares([0.0; 3], d, [0.0, 0.0, 1.0]).is_some()
+                {
                     1.0 / FOUR_PI
                 } else {
                     0.0

@@ -56,6 +56,19 @@ pub(crate) mod sealed {
             /// Whether the light has a distance fade.
             faded: bool,
         },
+        /// `parallel` spot and point lights: a lightlet is the light's
+        /// beam from its position along the direction to `point_at`, times
+        /// (for a spot) the cone factor of that direction's angle from the
+        /// axis; `N·L` uses the reversed direction.
+        Parallel {
+            /// `point_at`.
+            point_at: [f64; 3],
+            /// The unit axis, from the location towards `point_at`.
+            axis: [f64; 3],
+            /// Whether the light has a cone (a spot); a point light's beam
+            /// has no cut.
+            cone: bool,
+        },
     }
 
     /// What an area light needs of a light.
@@ -72,6 +85,29 @@ pub(crate) mod sealed {
         fn moved_at(&self, location: [f64; 3], point: Self::Point) -> (Self::Real, Self::Point);
         /// The attenuation alone of [`moved_at`](Self::moved_at).
         fn moved_intensity(&self, location: [f64; 3], point: Self::Point) -> Self::Real;
+        /// The attenuation at `point` of the light's beam from `location`
+        /// along the unit `axis`, cut at its plane (for
+        /// [`Lightlets::Parallel`]).
+        fn beam_intensity(
+            &self,
+            location: [f64; 3],
+            axis: [f64; 3],
+            point: Self::Point,
+        ) -> Self::Real;
+        /// [`beam_intensity`](Self::beam_intensity) at structure-of-arrays
+        /// points (equal lengths), on the light's batch kernel.
+        fn beam_soa(
+            &self,
+            location: [f64; 3],
+            axis: [f64; 3],
+            xs: &[Self::Real],
+            ys: &[Self::Real],
+            zs: &[Self::Real],
+            out: &mut [Self::Real],
+        );
+        /// A spot's attenuation at the cosine `cos` from its axis, without
+        /// fade (`intensity_cos`); 1 for the other lights.
+        fn cone_factor(&self, cos: f64) -> Self::Real;
         /// A point as an array.
         fn xyz(point: Self::Point) -> [Self::Real; 3];
         /// An array as a point.
@@ -108,7 +144,7 @@ pub trait AreaSource: Attenuation + Clone + Sealed {}
 /// (`$lightlets`, with the light as `$l`); the rest forwards to the
 /// light's own methods.
 macro_rules! area_source {
-    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr) => {
+    ($Light:ident, $V:ident, |$l:ident| $lightlets:expr, |$c:ident, $cos:ident| $cone:expr) => {
         impl AreaSource for crate::$Light {}
         impl Sealed for crate::$Light {
             fn centre(&self) -> [f64; 3] {
@@ -126,6 +162,31 @@ macro_rules! area_source {
             }
             fn moved_intensity(&self, location: [f64; 3], point: glam::$V) -> Self::Real {
                 crate::$Light::moved_intensity(self, location, point)
+            }
+            fn beam_intensity(
+                &self,
+                location: [f64; 3],
+                axis: [f64; 3],
+                point: glam::$V,
+            ) -> Self::Real {
+                let (model, exact) = self.beam_with(location, axis);
+                crate::batch::kernel::intensity_at(&model, &exact, point.to_array())
+            }
+            fn beam_soa(
+                &self,
+                location: [f64; 3],
+                axis: [f64; 3],
+                xs: &[Self::Real],
+                ys: &[Self::Real],
+                zs: &[Self::Real],
+                out: &mut [Self::Real],
+            ) {
+                let (model, exact) = self.beam_with(location, axis);
+                crate::batch::kernel::intensity_soa(self.kernel(), &model, &exact, xs, ys, zs, out);
+            }
+            fn cone_factor(&self, $cos: f64) -> Self::Real {
+                let $c = self;
+                $cone
             }
             fn xyz(point: glam::$V) -> [Self::Real; 3] {
                 point.to_array()
@@ -158,13 +219,38 @@ macro_rules! area_source {
     };
 }
 
-/// Spot and point lights: a lightlet is the light moved.
+/// Spot and point lights: a lightlet is the light moved, or for a
+/// `parallel` light its beam from the lightlet (`$cone`: whether the light
+/// is a spot, whose `intensity_cos` is the cone factor).
 macro_rules! located_source {
-    ($($Light:ident, $V:ident);*) => {$(
-        area_source!($Light, $V, |_l| Lightlets::Moved);
+    ($($Light:ident, $V:ident, $F:ident, $cone:tt);*) => {$(
+        area_source!(
+            $Light,
+            $V,
+            |l| if l.is_parallel() {
+                Lightlets::Parallel {
+                    point_at: l.point_at().to_array().map(f64::from),
+                    axis: l.exact_model().axis,
+                    cone: $cone,
+                }
+            } else {
+                Lightlets::Moved
+            },
+            |l, cos| located_source!(@cone $cone, l, cos, $F)
+        );
     )*};
+    (@cone true, $l:ident, $cos:ident, $F:ident) => { $l.intensity_cos($cos as $F) };
+    (@cone false, $l:ident, $cos:ident, $F:ident) => {{
+        let _ = ($l, $cos);
+        1.0
+    }};
 }
-located_source!(SpotLight, Vec3; DSpotLight, DVec3; PointLight, Vec3; DPointLight, DVec3);
+located_source!(
+    SpotLight, Vec3, f32, true;
+    DSpotLight, DVec3, f64, true;
+    PointLight, Vec3, f32, false;
+    DPointLight, DVec3, f64, false
+);
 
 /// Cylinder lights: a lightlet keeps the centre's cylinder, so the
 /// `moved_*` methods are never asked of them.
@@ -177,7 +263,8 @@ macro_rules! cylinder_source {
                 point_at: l.point_at().to_array().map(f64::from),
                 axis: l.exact_model().axis,
                 faded: l.exact_model().fade.kind != FadeKind::None,
-            }
+            },
+            |_l, _cos| 1.0
         );
     )*};
 }
@@ -452,7 +539,7 @@ impl<L: AreaSource> AreaLight<L> {
         // ray has it (for a cylinder, from point_at).
         let from = match self.lightlets {
             Lightlets::Moved => point,
-            Lightlets::Cylinder { point_at, .. } => point_at,
+            Lightlets::Cylinder { point_at, .. } | Lightlets::Parallel { point_at, .. } => point_at,
         };
         let Some(d) = crate::models::vector::towards(from, self.centre) else {
             return given;
@@ -520,7 +607,57 @@ impl<L: AreaSource> AreaLight<L> {
                     crate::models::vector::unit_direction(point_at, lightlet).unwrap_or([0.0; 3]);
                 (self.cylinder_lightlet(point, lightlet), towards)
             }
+            Lightlets::Parallel { .. } => match self.beam(lightlet) {
+                Some(beam) => (beam.at(&self.light, lightlet, point), beam.towards),
+                None => (L::Real::ZERO, [0.0; 3]),
+            },
         }
+    }
+
+    /// The beam of a parallel light's lightlet at `lightlet`, `None` where
+    /// it is dark (at `point_at`, or a spot's lightlet at 90° from the
+    /// axis). POV-Ray's ray from it runs along `v = unit(lightlet −
+    /// point_at)` and its length is the distance `s = (lightlet − X)·v`;
+    /// a spot's cosine is `±v·(−axis)`, negated where `s <= 0`, so a
+    /// lightlet whose direction leans back past 90° (one beyond
+    /// `point_at`'s plane) lights the side behind it.
+    fn beam(&self, lightlet: [f64; 3]) -> Option<LightletBeam<L::Real>> {
+        let Lightlets::Parallel {
+            point_at,
+            axis,
+            cone,
+        } = self.lightlets
+        else {
+            return None;
+        };
+        let along = crate::models::vector::unit_direction(lightlet, point_at)?;
+        let towards = along.map(|c| -c);
+        if !cone {
+            return Some(LightletBeam {
+                axis: along,
+                two_sided: true,
+                factor: L::Real::ONE,
+                towards,
+            });
+        }
+        let cos = dot(along, axis);
+        // The side POV-Ray lights, as a beam cut at its plane (the plane
+        // itself, s = 0, is lit only on the far side, where POV-Ray lights
+        // it too: a lightlet leaning back lights s <= 0 there, the beam
+        // s < 0).
+        let (axis, cos) = if cos > 0.0 {
+            (along, cos)
+        } else if cos < 0.0 {
+            (towards, -cos)
+        } else {
+            return None;
+        };
+        Some(LightletBeam {
+            axis,
+            two_sided: false,
+            factor: self.light.cone_factor(cos),
+            towards,
+        })
     }
 
     /// The position of the lightlet at offset `o`.
@@ -534,6 +671,9 @@ impl<L: AreaSource> AreaLight<L> {
         match self.lightlets {
             Lightlets::Moved => self.light.moved_intensity(lightlet, point),
             Lightlets::Cylinder { .. } => self.cylinder_lightlet(point, lightlet),
+            Lightlets::Parallel { .. } => self
+                .beam(lightlet)
+                .map_or(L::Real::ZERO, |beam| beam.at(&self.light, lightlet, point)),
         }
     }
 
@@ -624,7 +764,7 @@ impl<L: AreaSource> AreaLight<L> {
         if !self.area_illumination {
             return self.light.intensity_batch(xs, ys, zs, out);
         }
-        if self.orient || self.lightlets != Lightlets::Moved {
+        if self.orient || matches!(self.lightlets, Lightlets::Cylinder { .. }) {
             for (i, o) in out.iter_mut().enumerate() {
                 *o = self.intensity(L::point([xs[i], ys[i], zs[i]]));
             }
@@ -634,6 +774,7 @@ impl<L: AreaSource> AreaLight<L> {
         // it is added, large enough that moving the light is nothing.
         const BLOCK: usize = 1024;
         let mut one = [L::Real::ZERO; BLOCK];
+        let mut two = [L::Real::ZERO; BLOCK];
         let count = self.count();
         for begin in (0..xs.len()).step_by(BLOCK) {
             let end = (begin + BLOCK).min(xs.len());
@@ -642,11 +783,30 @@ impl<L: AreaSource> AreaLight<L> {
             sum.fill(L::Real::ZERO);
             // POV-Ray's order, as in `intensity`.
             for lightlet in self.fixed_positions() {
-                self.light
-                    .moved_to(lightlet)
-                    .intensity_batch(x, y, z, one)?;
+                if self.lightlets == Lightlets::Moved {
+                    self.light
+                        .moved_to(lightlet)
+                        .intensity_batch(x, y, z, one)?;
+                    for (s, &a) in sum.iter_mut().zip(one.iter()) {
+                        *s = *s + a;
+                    }
+                    continue;
+                }
+                let Some(beam) = self.beam(lightlet) else {
+                    continue;
+                };
+                self.light.beam_soa(lightlet, beam.axis, x, y, z, one);
+                if beam.two_sided {
+                    // The beam behind: the two light disjoint sides, so one
+                    // of each pair is 0.
+                    let (back, rest) = (beam.axis.map(|c| -c), &mut two[..end - begin]);
+                    self.light.beam_soa(lightlet, back, x, y, z, rest);
+                    for (f, &b) in one.iter_mut().zip(rest.iter()) {
+                        *f = *f + b;
+                    }
+                }
                 for (s, &a) in sum.iter_mut().zip(one.iter()) {
-                    *s = *s + a;
+                    *s = *s + beam.factor * a;
                 }
             }
             for s in sum.iter_mut() {
@@ -759,7 +919,8 @@ impl<L: AreaSource> AreaLight<L> {
                 let d = crate::models::vector::unit_direction(p, c).unwrap_or([0.0; 3]);
                 (d, dot(sub(c, p), d))
             }
-            Lightlets::Cylinder { point_at, axis, .. } => {
+            Lightlets::Cylinder { point_at, axis, .. }
+            | Lightlets::Parallel { point_at, axis, .. } => {
                 let d =
                     crate::models::vector::unit_direction(point_at, c).unwrap_or(axis.map(|x| -x));
                 (d, dot(sub(c, p), d))
@@ -815,6 +976,29 @@ fn unit(a: [f64; 3]) -> [f64; 3] {
         a.map(|c| c / len)
     } else {
         a
+    }
+}
+
+/// A parallel light's lightlet: its beam's direction and cut, its cone
+/// factor, and the direction towards it for `N·L`.
+#[derive(Clone, Copy, Debug)]
+struct LightletBeam<F> {
+    axis: [f64; 3],
+    two_sided: bool,
+    factor: F,
+    towards: [f64; 3],
+}
+
+impl<F: Real> LightletBeam<F> {
+    /// The lightlet's attenuation at `point`.
+    fn at<L: AreaSource<Real = F>>(&self, light: &L, lightlet: [f64; 3], point: L::Point) -> F {
+        let mut a = light.beam_intensity(lightlet, self.axis, point);
+        if self.two_sided {
+            // The beam behind: the two light disjoint sides (the plane
+            // between is dark).
+            a = a + light.beam_intensity(lightlet, self.axis.map(|c| -c), point);
+        }
+        self.factor * a
     }
 }
 

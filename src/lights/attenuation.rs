@@ -86,6 +86,9 @@ pub(crate) struct Options<F> {
     pub(crate) fade_distance: F,
     pub(crate) fade_power: F,
     pub(crate) fade_rule: FadeRule,
+    /// POV-Ray's `parallel` (spot and point lights; a cylinder light is
+    /// parallel whatever this says).
+    pub(crate) parallel: bool,
 }
 
 impl<F: Real> Options<F> {
@@ -98,6 +101,7 @@ impl<F: Real> Options<F> {
             fade_distance: F::ZERO,
             fade_power: F::ZERO,
             fade_rule: FadeRule::PovRay38,
+            parallel: false,
         }
     }
 
@@ -180,6 +184,18 @@ macro_rules! option_setters {
         /// by default.
         pub fn fade_rule(mut self, rule: FadeRule) -> Self {
             self.options.fade_rule = rule;
+            self
+        }
+        /// POV-Ray's `parallel` modifier; off by default. POV-Ray's light
+        /// ray is then `−axis` everywhere (the axis from the location
+        /// towards `point_at`) and its length the distance `k = (X − L)·axis`
+        /// along it: a spotlight loses its cone (attenuation 1 wherever
+        /// `k > 0`, 0 behind its plane) and a point light lights every
+        /// point, each times the fade of `|k|` (`docs/area-lights.md`). A
+        /// cylinder light is always parallel: for it this changes nothing,
+        /// as in POV-Ray.
+        pub fn parallel(mut self, parallel: bool) -> Self {
+            self.options.parallel = parallel;
             self
         }
     };
@@ -299,6 +315,25 @@ macro_rules! light_methods {
                 )
             }
 
+            /// The kernels' models of the light's beam (as if `parallel`)
+            /// from `location` along the unit `axis`: a lightlet of a
+            /// parallel area light.
+            pub(crate) fn beam_with(
+                &self,
+                location: [f64; 3],
+                axis: [f64; 3],
+            ) -> (
+                crate::models::cylinder::CylinderModel<$F>,
+                crate::models::cylinder::CylinderModel<f64>,
+            ) {
+                crate::models::cylinder::CylinderModel::beam_pair(
+                    location,
+                    axis,
+                    (self.model.fade, self.exact.fade),
+                    self.model.fast,
+                )
+            }
+
             /// The attenuation alone of [`moved_at`](Self::moved_at).
             pub(crate) fn moved_intensity(&self, location: [f64; 3], point: glam::$V) -> $F {
                 let (model, exact) = crate::lights::attenuation::moved_models!(self, location);
@@ -324,6 +359,9 @@ macro_rules! evaluation_methods {
             /// and for non-finite points; never NaN or infinite.
             #[inline]
             pub fn intensity(&self, point: glam::$V) -> $F {
+                // A parallel light's model sends every point to its robust
+                // path, which evaluates the beam (in f64, as its batch
+                // does): no branch here.
                 crate::batch::kernel::intensity_at(&self.model, &self.exact, point.to_array())
             }
 
@@ -499,18 +537,19 @@ macro_rules! axis_light {
             /// `point_at == location`.
             pub fn build(self) -> Result<$Light, Error> {
                 let kernel = self.options.kernel()?;
-                let params = crate::models::params::AxisParams::new(
+                let mut params = crate::models::params::AxisParams::new(
                     self.location.to_array().map(f64::from),
                     self.point_at.to_array().map(f64::from),
                     [f64::from(self.radius), f64::from(self.falloff), f64::from(self.tightness)],
                     self.options.fast(),
                     self.options.fade()?,
                 )?;
+                params.parallel = self.options.parallel;
                 $check(&params)?;
                 Ok($Light {
                     given: self,
                     kernel,
-                    model: $Model::new(&params),
+                    model: $Model::new(&params).for_kernels(),
                     exact: $Model::new(&params),
                     emission: crate::emission::$Emission::new(params.radius, params.falloff, params.tightness),
                 })

@@ -59,6 +59,13 @@ macro_rules! cylinder_light {
                 -self.axis()
             }
 
+            /// Always true: a cylinder light is parallel (POV-Ray's parser
+            /// makes it so).
+            pub fn is_parallel(&self) -> bool {
+                true
+            }
+
+
             /// Where the light comes from, for shading: the reversed axis.
             #[cfg(feature = "std")]
             pub(crate) fn towards(&self) -> crate::batch::kernel::Towards<$F> {

@@ -10,7 +10,7 @@ use crate::batch::Kernel;
 use crate::error::Error;
 use crate::models::fade::FadeRule;
 use crate::models::point::PointModel;
-use crate::models::vector::finite3;
+use crate::models::vector::{finite3, unit_direction};
 
 /// Generates a point light type and its builder for one float width.
 macro_rules! point_light {
@@ -35,11 +35,20 @@ macro_rules! point_light {
         #[must_use]
         pub struct $Builder {
             location: glam::$V,
+            point_at: glam::$V,
             options: Options<$F>,
         }
 
         impl $Builder {
             option_setters!($F);
+            /// POV-Ray's `point_at` of a point light, which only a
+            /// [`parallel`](Self::parallel) light uses: its light travels
+            /// from the location towards it. POV-Ray's default, `(0, 0, 1)`,
+            /// if not set.
+            pub fn point_at(mut self, point_at: glam::$V) -> Self {
+                self.point_at = point_at;
+                self
+            }
             /// Checks the parameters and computes everything that depends
             /// only on the light.
             ///
@@ -47,20 +56,30 @@ macro_rules! point_light {
             /// [`Error::UnsupportedKernel`] for a kernel this CPU lacks,
             /// [`Error::NonFinite`] for a NaN or infinite parameter,
             /// [`Error::Negative`] for a negative fade distance or fade
-            /// power.
+            /// power, [`Error::NoAxis`] for a parallel light with
+            /// `point_at == location`.
             pub fn build(self) -> Result<$Light, Error> {
                 let kernel = self.options.kernel()?;
                 let location = finite3(
                     ["location.x", "location.y", "location.z"],
                     self.location.to_array().map(f64::from),
                 )?;
+                let point_at = finite3(
+                    ["point_at.x", "point_at.y", "point_at.z"],
+                    self.point_at.to_array().map(f64::from),
+                )?;
+                let axis = if self.options.parallel {
+                    Some(unit_direction(location, point_at).ok_or(Error::NoAxis { point: location })?)
+                } else {
+                    None
+                };
                 let fade = self.options.fade()?;
                 let fast = self.options.fast();
                 Ok($Light {
                     given: self,
                     kernel,
-                    model: PointModel::new(location, fast, &fade),
-                    exact: PointModel::new(location, fast, &fade),
+                    model: PointModel::new(location, axis, fast, &fade).for_kernels(),
+                    exact: PointModel::new(location, axis, fast, &fade),
                 })
             }
         }
@@ -80,6 +99,7 @@ macro_rules! point_light {
             pub fn builder(location: glam::$V) -> $Builder {
                 $Builder {
                     location,
+                    point_at: glam::$V::Z,
                     options: Options::new(),
                 }
             }
@@ -88,6 +108,27 @@ macro_rules! point_light {
             pub fn location(&self) -> glam::$V {
                 self.given.location
             }
+
+            /// POV-Ray's `point_at`, as given (only a parallel light uses
+            /// it).
+            pub fn point_at(&self) -> glam::$V {
+                self.given.point_at
+            }
+
+            /// Whether the light is `parallel` (see the builder's
+            /// [`parallel`]($Builder::parallel)).
+            pub fn is_parallel(&self) -> bool {
+                self.given.options.parallel
+            }
+
+            /// The unit axis of a parallel light, from the location towards
+            /// `point_at` (computed in `f64`, then rounded); the zero
+            /// vector if the light is not parallel.
+            pub fn axis(&self) -> glam::$V {
+                glam::$V::from_array(self.model.axis)
+            }
+
+
 
             /// The light's model in `f64`, as the robust path has it.
             pub(crate) fn exact_model(&self) -> &PointModel<f64> {
@@ -101,7 +142,8 @@ macro_rules! point_light {
             }
 
             /// The unit vector from `point` towards the light's location,
-            /// for shading: `(location − point) · (1 / |location − point|)`,
+            /// for shading (the reversed axis everywhere if the light is
+            /// parallel): `(location − point) · (1 / |location − point|)`,
             /// each step rounded once in the light's float type (about
             /// three and a half units in the last place per component), in
             /// `f64` for points
@@ -113,8 +155,12 @@ macro_rules! point_light {
                 glam::$V::from_array(crate::batch::kernel::direction(&self.towards(), point.to_array()))
             }
 
-            /// Where the light comes from, for shading.
+            /// Where the light comes from, for shading: the reversed axis
+            /// if it is parallel.
             pub(crate) fn towards(&self) -> crate::batch::kernel::Towards<$F> {
+                if self.is_parallel() {
+                    return crate::batch::kernel::Towards::Parallel(self.model.axis.map(|c| -c));
+                }
                 crate::batch::kernel::Towards::Location {
                     location: self.model.location,
                     exact: self.exact.location,

@@ -46,7 +46,8 @@ macro_rules! spot_light {
 
         impl $Light {
             /// The unit vector from `point` towards the light's location,
-            /// for shading: `(location − point) · (1 / |location − point|)`,
+            /// for shading (the reversed axis everywhere if the light is
+            /// parallel): `(location − point) · (1 / |location − point|)`,
             /// each step rounded once in the light's float type (about
             /// three and a half units in the last place per component), in
             /// `f64` for points
@@ -58,13 +59,25 @@ macro_rules! spot_light {
                 glam::$V::from_array(crate::batch::kernel::direction(&self.towards(), point.to_array()))
             }
 
-            /// Where the light comes from, for shading.
+            /// Where the light comes from, for shading: the reversed axis
+            /// if it is parallel.
             pub(crate) fn towards(&self) -> crate::batch::kernel::Towards<$F> {
+                if self.is_parallel() {
+                    return crate::batch::kernel::Towards::Parallel(self.model.axis.map(|c| -c));
+                }
                 crate::batch::kernel::Towards::Location {
                     location: self.model.location,
                     exact: self.exact.location,
                 }
             }
+
+            /// Whether the light is `parallel` (see the builder's
+            /// [`parallel`]($Builder::parallel)).
+            pub fn is_parallel(&self) -> bool {
+                self.given.options.parallel
+            }
+
+
 
             /// The attenuation as a function of the cosine of the angle
             /// from the axis, in `[0, 1]`, without fade: 0 for

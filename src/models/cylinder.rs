@@ -72,4 +72,49 @@ impl<F: KernelReal> CylinderModel<F> {
             fade: FadeModel::new(&p.fade),
         }
     }
+
+    /// The model the kernels get: the same (a cylinder light's `parallel`
+    /// changes nothing).
+    pub(crate) fn for_kernels(self) -> Self {
+        self
+    }
+
+    /// [`beam`](Self::beam) from `location` along the unit `axis`, both in
+    /// `f64`: the location rounded once to `F` and the robust path given
+    /// the same, the axis rounded for the kernels (a lightlet of a
+    /// parallel area light).
+    pub(crate) fn beam_pair(
+        location: [f64; 3],
+        axis: [f64; 3],
+        fade: (FadeModel<F>, FadeModel<f64>),
+        fast: bool,
+    ) -> (Self, CylinderModel<f64>) {
+        let rounded = location.map(F::from_f64);
+        (
+            Self::beam(rounded, axis.map(F::from_f64), fade.0, fast),
+            CylinderModel::beam(rounded.map(F::to_f64), axis, fade.1, fast),
+        )
+    }
+
+    /// The beam of a `parallel` spot or point light: POV-Ray's light ray
+    /// is `−axis` everywhere and its length the distance `k` along the
+    /// axis, so a spot's cone factor is 1 wherever `k > 0`. That is a
+    /// cylinder without a falloff: every `ρ` lit, the profile 1, the fade
+    /// of `k`. A point light has no cut at all: it is this beam plus the
+    /// one along `−axis` (`|k|` for the fade), and on the plane `k = 0`
+    /// the fade at 0.
+    pub(crate) fn beam(location: [F; 3], axis: [F; 3], fade: FadeModel<F>, fast: bool) -> Self {
+        CylinderModel {
+            location,
+            axis,
+            falloff: F::from_f64(f64::INFINITY),
+            falloff2: F::from_f64(f64::INFINITY),
+            inv_falloff: F::ZERO,
+            min_dist2: F::from_f64(F::MIN_SAFE_DIST2),
+            max_dist2: F::from_f64(F::MAX_SAFE_DIST2),
+            profile: Profile::new(None, 1.0, 0.0),
+            fast,
+            fade,
+        }
+    }
 }

@@ -4,6 +4,19 @@ use super::fade::FadeParams;
 use super::vector::{finite3, unit_direction};
 use crate::error::{finite, non_negative, Error};
 
+/// The location of a `parallel` spot or point light's kernels' model: NaN,
+/// which is outside the fast path's safe range in every lane, so that the
+/// kernels send every point to the robust path, where the beam is
+/// evaluated from the `f64` model (which keeps the true location). The
+/// kernels then need no test of their own for `parallel`.
+pub(crate) fn unreachable<F: crate::real::Real>(location: [F; 3], parallel: bool) -> [F; 3] {
+    if parallel {
+        [F::from_f64(f64::NAN); 3]
+    } else {
+        location
+    }
+}
+
 /// A spot or cylinder light's parameters, checked, in `f64`.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct AxisParams {
@@ -15,6 +28,8 @@ pub(crate) struct AxisParams {
     pub(crate) tightness: f64,
     pub(crate) fast: bool,
     pub(crate) fade: FadeParams,
+    /// POV-Ray's `parallel` (spot lights; false unless set after `new`).
+    pub(crate) parallel: bool,
 }
 
 impl AxisParams {
@@ -41,6 +56,7 @@ impl AxisParams {
             tightness,
             fast,
             fade,
+            parallel: false,
         })
     }
 }

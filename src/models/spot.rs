@@ -36,6 +36,12 @@ pub(crate) struct SpotModel<F> {
     pub(crate) profile: Profile<F>,
     pub(crate) fast: bool,
     pub(crate) fade: FadeModel<F>,
+    /// A `parallel` light, whose robust path evaluates its beam (see
+    /// [`CylinderModel::beam`](super::cylinder::CylinderModel::beam)).
+    /// Its kernels' model (not the `f64` one) has a NaN location, which
+    /// sends every point there
+    /// (see [`unreachable`](super::params::unreachable)).
+    pub(crate) parallel: bool,
 }
 
 impl<F: KernelReal> SpotModel<F> {
@@ -66,7 +72,16 @@ impl<F: KernelReal> SpotModel<F> {
             profile,
             fast: p.fast,
             fade: FadeModel::new(&p.fade),
+            parallel: p.parallel,
         }
+    }
+}
+
+impl<F: KernelReal> SpotModel<F> {
+    /// The model the kernels get (see [`unreachable`](super::params::unreachable)).
+    pub(crate) fn for_kernels(mut self) -> Self {
+        self.location = super::params::unreachable(self.location, self.parallel);
+        self
     }
 }
 

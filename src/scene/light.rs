@@ -120,6 +120,18 @@ macro_rules! light_enum {
                 each_light!(self, $Light, |l| l, |a| a)
             }
 
+            /// Whether the light is a `parallel` spot or point light (or an
+            /// area light of one), which sets do not take yet.
+            pub(crate) fn is_beam(&self) -> bool {
+                match self {
+                    $Light::Spot(l) => l.is_parallel(),
+                    $Light::Point(l) => l.is_parallel(),
+                    $Light::AreaSpot(a) => a.light().is_parallel(),
+                    $Light::AreaPoint(a) => a.light().is_parallel(),
+                    $Light::Cylinder(_) | $Light::AreaCylinder(_) => false,
+                }
+            }
+
             /// The attenuation at a point (see [`Attenuation::intensity`]).
             pub fn intensity(&self, point: glam::$V) -> $F {
                 self.inner().intensity(point)

@@ -113,9 +113,15 @@ macro_rules! light_set {
             /// # Errors
             /// [`Error::NonFinite`] or [`Error::Negative`] naming the
             /// colour component (`"color.g"`, ...), [`Error::TooManyLights`]
-            /// past `u32::MAX − 1` lights; the set is then unchanged.
+            /// past `u32::MAX − 1` lights, [`Error::Unsupported`] for a
+            /// `parallel` spot or point light (or an area light of one),
+            /// which sets do not take yet; the set is then unchanged.
             pub fn push(&mut self, light: impl Into<$Light>, color: glam::$V) -> Result<LightId, Error> {
-                self.core.push(light.into(), color.to_array())
+                let light = light.into();
+                if light.is_beam() {
+                    return Err(Error::Unsupported { parameter: "parallel", by: stringify!($Set) });
+                }
+                self.core.push(light, color.to_array())
             }
 
             /// How many lights the set holds.

@@ -307,11 +307,14 @@ impl GpuFade {
 impl SpotLight {
     /// The light's parameters for the shaders of [`crate::shader`]: a
     /// uniform or storage buffer of [`GpuSpotLight`] is what the WGSL
-    /// `spot_intensity` reads.
+    /// `spot_intensity` reads. For a [`parallel`](Self::is_parallel)
+    /// light, those of the same light without `parallel`: the shaders
+    /// have no beam yet.
     pub fn gpu_params(&self) -> GpuSpotLight {
         let m = self.model();
         GpuSpotLight {
-            location: m.location,
+            // The f64 model's (a parallel light's kernel model has none).
+            location: self.exact_model().location.map(|c| c as f32),
             lit_sin_squared: m.lit_sin2,
             axis: m.axis,
             reserved: 0.0,
@@ -346,11 +349,14 @@ impl CylinderLight {
 
 impl PointLight {
     /// The light's parameters for the shaders of [`crate::shader`]: what
-    /// the WGSL `point_intensity` reads.
+    /// the WGSL `point_intensity` reads. For a
+    /// [`parallel`](Self::is_parallel) light, those of the same light
+    /// without `parallel`: the shaders have no beam yet.
     pub fn gpu_params(&self) -> GpuPointLight {
         let m = self.model();
         GpuPointLight {
-            location: m.location,
+            // The f64 model's (a parallel light's kernel model has none).
+            location: self.exact_model().location.map(|c| c as f32),
             reserved: 0.0,
             fade: GpuFade::new(&m.fade, m.fast),
         }

@@ -258,12 +258,70 @@ impl RefPoint {
     }
 }
 
-/// Any of the three references.
+/// A `parallel` spot (cut at its plane) or point light (`two_sided`, no
+/// cut): POV-Ray's ray is `−axis`, its length `k = (X − L)·axis`; the fade
+/// of `|k|` (the crate's convention behind a point light's plane), 0 at the
+/// location.
+#[derive(Clone, Copy, Debug)]
+pub struct RefBeam {
+    pub location: [f64; 3],
+    pub axis: [f64; 3],
+    pub two_sided: bool,
+    pub fade: RefFade,
+}
+
+impl RefBeam {
+    /// `k` and `|d|`, by the scaled offset (no overflow or underflow).
+    fn geometry(&self, x: [f64; 3]) -> (f64, f64) {
+        let d = sub(x, self.location);
+        let s = d.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+        let du = d.map(|c| c / s);
+        (s * dot(du, self.axis), s * norm(du))
+    }
+
+    fn value(&self, k: f64) -> f64 {
+        if !self.two_sided && k <= 0.0 {
+            0.0
+        } else {
+            self.fade.factor(k.abs())
+        }
+    }
+
+    pub fn at(&self, x: [f64; 3]) -> f64 {
+        if x == self.location {
+            return 0.0;
+        }
+        self.value(self.geometry(x).0)
+    }
+
+    /// The tier's error in `k` (`|k| · rel + |d| · ang`), either way; the
+    /// fade falls with `|k|`.
+    pub fn tolerance(&self, x: [f64; 3], tier: &Tier) -> f64 {
+        let (k, dist) = self.geometry(x);
+        let exact = self.value(k);
+        let dk = k.abs() * tier.angle_rel + dist * tier.angle_abs;
+        let near = (k.abs() - dk).max(0.0);
+        let highest = if self.two_sided || k + dk > 0.0 {
+            self.fade.factor(near.max(f64::MIN_POSITIVE))
+        } else {
+            0.0
+        };
+        let lowest = if self.two_sided || k - dk > 0.0 {
+            self.fade.factor(k.abs() + dk)
+        } else {
+            0.0
+        };
+        tier.abs * exact.max(1.0) + (highest - exact).max(exact - lowest)
+    }
+}
+
+/// Any of the references.
 #[derive(Clone, Copy, Debug)]
 pub enum Reference {
     Cylinder(RefCylinder),
     Spot(RefFadedSpot),
     Point(RefPoint),
+    Beam(RefBeam),
 }
 
 impl Reference {
@@ -272,6 +330,7 @@ impl Reference {
             Reference::Cylinder(r) => r.at(x),
             Reference::Spot(r) => r.at(x),
             Reference::Point(r) => r.at(x),
+            Reference::Beam(r) => r.at(x),
         }
     }
     pub fn tolerance(&self, x: [f64; 3], tier: &Tier) -> f64 {
@@ -279,6 +338,7 @@ impl Reference {
             Reference::Cylinder(r) => r.tolerance(x, tier),
             Reference::Spot(r) => r.tolerance(x, tier),
             Reference::Point(r) => r.tolerance(x, tier),
+            Reference::Beam(r) => r.tolerance(x, tier),
         }
     }
 }

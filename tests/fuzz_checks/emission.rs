@@ -85,6 +85,11 @@ fn axis(p: &Params) -> [f64; 3] {
 /// quadrature where the parameters are moderate.
 fn check_power(p: &Params, power: f64, rel: f64, largest: f64) {
     assert!(power.is_finite() && power >= 0.0, "{p:?}: power {power}");
+    if p.parallel && p.kind != Kind::Cylinder {
+        // A parallel light emits nothing (docs/area-lights.md).
+        assert_eq!(power, 0.0, "{p:?}: a parallel light's power");
+        return;
+    }
     let (bound, reference) = match p.kind {
         Kind::Point => (2.0 * TAU, None),
         Kind::Spot => {
@@ -184,7 +189,8 @@ macro_rules! width {
                     $Light::Point(l) => {
                         assert_eq!(origin, p.location, "{}", context());
                         assert_unit(direction, $rel, &context);
-                        let density = (1.0 / (2.0 * TAU)) as $F;
+                        // 1/(4π), or 0 for a parallel light (power 0).
+                        let density = if p.parallel { 0.0 } else { (1.0 / (2.0 * TAU)) as $F };
                         assert_eq!(e.pdf, density, "{}", context());
                         assert_eq!(l.emission_pdf(e.direction), density, "{}", context());
                     }

@@ -5,7 +5,7 @@
 //! (`tests/common/fade.rs`).
 
 use super::bytes::{Bytes, Float};
-use crate::fade::{Axis, Reference, Shape, Spec};
+use crate::fade::{sub, unit, Axis, RefBeam, RefFade, Reference, Shape, Spec};
 use spotlight::glam::{DVec3, Vec3};
 use spotlight::{
     Accuracy, CylinderLight, DCylinderLight, DLight, DPointLight, DSpotLight, Error, FadeRule,
@@ -34,14 +34,17 @@ pub struct Params {
     pub tightness: f64,
     pub fade_distance: f64,
     pub fade_power: f64,
+    /// POV-Ray's `parallel` (a cylinder is parallel either way).
+    pub parallel: bool,
 }
 
 impl Params {
     /// One flag byte (bits 0-1: spot, cylinder, point, spot; bit 2: the
-    /// fast tier; bit 3: POV-Ray 3.7's fade rule; bits 4-7: the kernel,
-    /// among this CPU's), then floats of type `F`: location, point_at,
-    /// radius, falloff, tightness, fade distance and power (a point light
-    /// reads them all too, and uses its location and fade).
+    /// fast tier; bit 3: POV-Ray 3.7's fade rule; bits 4-6: the kernel,
+    /// among this CPU's; bit 7: `parallel`), then floats of type `F`:
+    /// location, point_at, radius, falloff, tightness, fade distance and
+    /// power (a point light reads them all too, and uses its location,
+    /// point_at and fade).
     pub fn decode<F: Float>(b: &mut Bytes) -> Self {
         let flags = b.byte();
         let kind = [Kind::Spot, Kind::Cylinder, Kind::Point, Kind::Spot][usize::from(flags & 3)];
@@ -56,7 +59,7 @@ impl Params {
             FadeRule::PovRay37
         };
         let kernels: Vec<Kernel> = Kernel::supported().collect();
-        let kernel = kernels[usize::from(flags >> 4) % kernels.len()];
+        let kernel = kernels[usize::from((flags >> 4) & 7) % kernels.len()];
         Params {
             kind,
             accuracy,
@@ -69,6 +72,7 @@ impl Params {
             tightness: b.wide::<F>(),
             fade_distance: b.wide::<F>(),
             fade_power: b.wide::<F>(),
+            parallel: flags & 128 != 0,
         }
     }
 
@@ -78,17 +82,17 @@ impl Params {
         let mut named: Vec<(&'static str, f64)> = ["location.x", "location.y", "location.z"]
             .into_iter()
             .zip(self.location)
+            .chain(
+                ["point_at.x", "point_at.y", "point_at.z"]
+                    .into_iter()
+                    .zip(self.point_at),
+            )
             .collect();
         let mut non_negative = vec![
             ("fade_distance", self.fade_distance),
             ("fade_power", self.fade_power),
         ];
         if self.kind != Kind::Point {
-            named.extend(
-                ["point_at.x", "point_at.y", "point_at.z"]
-                    .into_iter()
-                    .zip(self.point_at),
-            );
             named.extend([("radius", self.radius), ("falloff", self.falloff)]);
             non_negative.push(("tightness", self.tightness));
         }
@@ -104,7 +108,8 @@ impl Params {
                 .filter(|(_, v)| v.is_finite() && *v < 0.0)
                 .map(|&(parameter, value)| Error::Negative { parameter, value }),
         );
-        if self.kind != Kind::Point {
+        // A point light needs an axis only when parallel.
+        if self.kind != Kind::Point || self.parallel {
             let finite = self
                 .location
                 .iter()
@@ -163,6 +168,14 @@ impl Params {
     /// the cosine's period), as the reference's `to_radians` would lose
     /// them beyond about `1e16`.
     pub fn reference(&self) -> Reference {
+        if self.parallel && self.kind != Kind::Cylinder {
+            return Reference::Beam(RefBeam {
+                location: self.location,
+                axis: unit(sub(self.point_at, self.location)),
+                two_sided: self.kind == Kind::Point,
+                fade: RefFade::new(self.fade_distance, self.fade_power, self.rule),
+            });
+        }
         let axis = |reduce: bool| {
             let r = |x: f64| if reduce { x % 360.0 } else { x };
             Axis {
@@ -219,6 +232,7 @@ macro_rules! build {
                     .fade_rule(p.rule)
                     .accuracy(p.accuracy)
                     .kernel(p.kernel)
+                    .parallel(p.parallel)
                     .build()
                     .map(Into::into)
             };
@@ -232,7 +246,7 @@ macro_rules! build {
                 .radius(p.radius as $F)
                 .falloff(p.falloff as $F)
                 .tightness(p.tightness as $F)),
-            Kind::Point => finish!($Point::builder(l)),
+            Kind::Point => finish!($Point::builder(l).point_at(at)),
         }
     }};
 }

@@ -17,7 +17,8 @@
 //!   `tests/common/fade.rs` (the spot's cone from `tests/common/mod.rs`);
 //! - `par_intensity_batch` is `intensity_batch` bit for bit; a length
 //!   mismatch is an error that leaves `out` untouched;
-//! - `light_direction` is the reversed axis for a cylinder light, else the
+//! - `light_direction` is the reversed axis for a cylinder or `parallel`
+//!   light (the `parallel` bit of [`Params`](super::light::Params)), else the
 //!   zero vector at the location and for non-finite points and a unit
 //!   vector towards the location elsewhere.
 //!
@@ -167,6 +168,8 @@ macro_rules! width {
             fn reversed_axis(&self) -> Option<[f64; 3]> {
                 match self {
                     $Light::Cylinder(c) => Some((-c.axis()).to_array().map(f64::from)),
+                    $Light::Spot(s) if s.is_parallel() => Some((-s.axis()).to_array().map(f64::from)),
+                    $Light::Point(l) if l.is_parallel() => Some((-l.axis()).to_array().map(f64::from)),
                     _ => None,
                 }
             }
@@ -181,7 +184,7 @@ trait Direction {
     type V: Copy;
     /// Its `light_direction`, widened.
     fn direction(&self, point: Self::V) -> [f64; 3];
-    /// A cylinder light's reversed axis.
+    /// A cylinder or parallel light's reversed axis.
     fn reversed_axis(&self) -> Option<[f64; 3]>;
     /// The unit-length slack.
     const UNIT: f64;
@@ -196,7 +199,7 @@ fn check_direction<L: Direction>(light: &L, p: &Params, q: [f64; 3], v: L::V, al
     let context = || format!("light_direction {p:?} at {q:?}: {d:?}");
     assert!(d.iter().all(|c| c.is_finite()), "{}", context());
     if let Some(reversed) = light.reversed_axis() {
-        assert_eq!(p.kind, Kind::Cylinder);
+        assert!(p.kind == Kind::Cylinder || p.parallel);
         assert_eq!(d, reversed, "{}", context());
         return;
     }

@@ -175,7 +175,14 @@ macro_rules! width {
                 let Some(light) = p.expect_built(p.$build()) else {
                     continue;
                 };
-                let allowed = colour_errors(color.to_array().map(f64::from));
+                let mut allowed = colour_errors(color.to_array().map(f64::from));
+                if p.parallel && p.kind != Kind::Cylinder {
+                    // Sets refuse parallel spot and point lights (for now).
+                    allowed.push(Error::Unsupported {
+                        parameter: "parallel",
+                        by: stringify!($Set),
+                    });
+                }
                 let before = set.len();
                 match set.push(light, color) {
                     Ok(id) => {

@@ -5,10 +5,11 @@
 use super::fade::FadeLanes;
 use super::{
     axial_geometry, dispatch, light_kernel, perpendicular2, shade, AxialGeometry, ProfileLanes,
-    WithProfile,
+    WithProfile, BAND_NONE, POWER_NONE,
 };
 use crate::batch::lanes::Lanes;
 use crate::models::cylinder::CylinderModel;
+use crate::models::fade::FadeModel;
 use crate::models::vector::scaled_offset;
 use crate::real::Real;
 
@@ -106,6 +107,37 @@ fn cylinder_robust<const BAND: u8, const POWER: u8, const FAST: bool>(
     }
     let lanes = CylinderLanes::<f64>::new(exact);
     cylinder_shade::<f64, BAND, POWER, FAST>(&lanes, u, k, f64::from(shift))
+}
+
+/// The attenuation at `point` of a `parallel` spot's (cut at its plane)
+/// or point light's (`two_sided`) beam from `location` along the unit
+/// `axis` (see [`CylinderModel::beam`]): the robust path of those lights,
+/// whose fast path takes no point. A point light's side behind is the beam
+/// along `−axis`, and its plane the fade at 0.
+#[cold]
+pub(super) fn beam_robust<const FAST: bool>(
+    location: [f64; 3],
+    axis: [f64; 3],
+    fade: FadeModel<f64>,
+    two_sided: bool,
+    point: [f64; 3],
+) -> f64 {
+    let along = |axis| {
+        let beam = CylinderModel::beam(location, axis, fade, FAST);
+        cylinder_robust::<BAND_NONE, POWER_NONE, FAST>(&beam, point)
+    };
+    let front = along(axis);
+    if !two_sided || front > 0.0 {
+        return front;
+    }
+    let Some((d, _)) = scaled_offset(location, point) else {
+        return 0.0;
+    };
+    if d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2] == 0.0 {
+        // On the plane (the location excepted): the fade at 0.
+        return FadeLanes::<f64>::new(&fade).apply::<FAST>(1.0, || 0.0, 0.0);
+    }
+    along(axis.map(|c| -c))
 }
 
 light_kernel! {

@@ -66,7 +66,11 @@ fn point_robust<const FAST: bool>(exact: &PointModel<f64>, point: [f64; 3]) -> f
 light_kernel! {
     PointModel, PointLanes;
     at_offsets |lanes, d| point_at_offsets::<V, FAST>(lanes, d, V::splat(V::Real::ZERO));
-    robust |exact, point| point_robust::<FAST>(exact, point);
+    robust |exact, point| if exact.parallel {
+        super::cylinder::beam_robust::<FAST>(exact.location, exact.axis, exact.fade, true, point)
+    } else {
+        point_robust::<FAST>(exact, point)
+    };
     // No profile: only the tier is a compile-time choice.
     dispatch |model, job| by_tier::<W, BAND_NONE, POWER_NONE>(model.fast, job);
 }

@@ -152,7 +152,11 @@ pub(super) fn spot_robust<
 light_kernel! {
     SpotModel, SpotLanes;
     at_offsets |lanes, d| spot_at_offsets::<V, _, BAND, POWER, FAST>(lanes, d, None);
-    robust |exact, point| spot_robust::<_, BAND, POWER, FAST>(&SpotLanes::new(exact), point);
+    robust |exact, point| if exact.parallel {
+        super::cylinder::beam_robust::<FAST>(exact.location, exact.axis, exact.fade, false, point)
+    } else {
+        spot_robust::<_, BAND, POWER, FAST>(&SpotLanes::new(exact), point)
+    };
     dispatch |model, job| dispatch(model.profile.band, model.profile.power, model.fast, job);
 }
 
