@@ -266,17 +266,16 @@ fn blocked(sphere: ([f64; 3], f64), origin: [f64; 3], dir: [f64; 3], len: f64) -
 }
 
 /// This test's own shadow ray from `x` to a lightlet at `c`, by POV-Ray's
-/// rule: towards the lightlet over the distance to it, or for a cylinder
-/// light from `point_at` towards the lightlet over the distance to the
-/// lightlet's plane.
+/// rule: towards the lightlet over the distance to it, or for a cylinder or
+/// `parallel` light from `point_at` towards the lightlet over the distance
+/// to the lightlet's plane (`ComputeOneWhiteLightRay`).
 fn shadow_ray(case: &Case, x: [f64; 3], c: [f64; 3]) -> ([f64; 3], f64) {
     let to = [c[0] - x[0], c[1] - x[1], c[2] - x[2]];
-    let dir = match case.kind {
-        Kind::Cylinder => {
-            let p = case.point_at.unwrap();
-            [c[0] - p[0], c[1] - p[1], c[2] - p[2]]
-        }
-        _ => to,
+    let dir = if case.kind == Kind::Cylinder || case.parallel {
+        let p = case.point_at.unwrap();
+        [c[0] - p[0], c[1] - p[1], c[2] - p[2]]
+    } else {
+        to
     };
     let len = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
     let dir = dir.map(|d| d / len);
@@ -507,7 +506,11 @@ fn shadow_ray_is_povray_s_ray() {
                 Box::new(move |p, q| a.shadow_ray(p, q))
             }
             _ => {
-                let l = DPointLight::new(DVec3::from(case.location)).unwrap();
+                let l = DPointLight::builder(DVec3::from(case.location))
+                    .point_at(DVec3::from(case.point_at.unwrap_or([0.0, 0.0, 1.0])))
+                    .parallel(case.parallel)
+                    .build()
+                    .unwrap();
                 let a = AreaLight::new(l, DVec3::X, DVec3::Z, 2, 2).unwrap();
                 Box::new(move |p, q| a.shadow_ray(p, q))
             }

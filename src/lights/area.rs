@@ -286,7 +286,9 @@ cylinder_source!(CylinderLight, Vec3; DCylinderLight, DVec3);
 ///   its centre.
 ///
 /// A POV-Ray diffuse pixel is then `colour · shadow · shade` (times the
-/// surface's `diffuse` and pigment).
+/// surface's `diffuse` and pigment). Over a `parallel` spot or point light,
+/// each lightlet shines along its direction to `point_at`, with that
+/// direction's cone factor (`docs/area-lights.md`).
 ///
 /// ```
 /// use spotlight::{glam::Vec3, AreaLight, SpotLight};
@@ -901,9 +903,9 @@ impl<L: AreaSource> AreaLight<L> {
 
     /// The direction and length of the shadow ray POV-Ray traces from
     /// `point` to a lightlet at `lightlet`: towards it, over the distance
-    /// to it, for spot and point lights; for a cylinder light, whose light
-    /// is parallel, from `point_at` towards the lightlet, over the
-    /// distance to the lightlet's plane. For a renderer's `visible`. The
+    /// to it, for spot and point lights; for a cylinder or `parallel`
+    /// light, whose light is parallel, from `point_at` towards the
+    /// lightlet, over the distance to the lightlet's plane. For a renderer's `visible`. The
     /// zero vector and length 0 for a non-finite point or lightlet; a
     /// length beyond the float type saturates at its largest value. (For
     /// a cylinder light the length is negative behind the lightlet's

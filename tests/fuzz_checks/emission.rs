@@ -11,7 +11,8 @@
 //!   most `2π` for a spot, `4π` for a point light, `π·falloff²` saturated
 //!   at the type's largest value for a cylinder), and within `2^-40` of the
 //!   independent quadrature of `tests/common/emission.rs` for moderate
-//!   parameters;
+//!   parameters; exactly 0 for a `parallel` spot or point light
+//!   (`docs/area-lights.md`);
 //! - every ray's `weight` is `power()`; a light of power 0 has densities 0;
 //! - spot and point rays start at the location with a unit direction,
 //!   inside the lit cone; a cylinder's start on its disc with the axis as
@@ -190,7 +191,11 @@ macro_rules! width {
                         assert_eq!(origin, p.location, "{}", context());
                         assert_unit(direction, $rel, &context);
                         // 1/(4π), or 0 for a parallel light (power 0).
-                        let density = if p.parallel { 0.0 } else { (1.0 / (2.0 * TAU)) as $F };
+                        let density = if p.parallel {
+                            0.0
+                        } else {
+                            (1.0 / (2.0 * TAU)) as $F
+                        };
                         assert_eq!(e.pdf, density, "{}", context());
                         assert_eq!(l.emission_pdf(e.direction), density, "{}", context());
                     }

@@ -168,8 +168,12 @@ macro_rules! width {
             fn reversed_axis(&self) -> Option<[f64; 3]> {
                 match self {
                     $Light::Cylinder(c) => Some((-c.axis()).to_array().map(f64::from)),
-                    $Light::Spot(s) if s.is_parallel() => Some((-s.axis()).to_array().map(f64::from)),
-                    $Light::Point(l) if l.is_parallel() => Some((-l.axis()).to_array().map(f64::from)),
+                    $Light::Spot(s) if s.is_parallel() => {
+                        Some((-s.axis()).to_array().map(f64::from))
+                    }
+                    $Light::Point(l) if l.is_parallel() => {
+                        Some((-l.axis()).to_array().map(f64::from))
+                    }
                     _ => None,
                 }
             }
