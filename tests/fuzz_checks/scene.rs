@@ -334,6 +334,15 @@ macro_rules! check_shading {
                         f64::from(out[i].to_array()[k]),
                         f64::from(expected[i].to_array()[k]),
                     );
+                    // Where the all-pairs sum overflows the type, its
+                    // terms' sum in f64 (they are never negative), so that
+                    // a set that skips dim terms and stays finite is held
+                    // to the same bound.
+                    let want = if want.is_infinite() && magnitude[i][k].is_finite() {
+                        magnitude[i][k]
+                    } else {
+                        want
+                    };
                     // The partial sums' rounding, and the subnormal range
                     // where a product's rounding is absolute.
                     let rounding = lights.len() as f64
