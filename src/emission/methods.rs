@@ -94,7 +94,6 @@ macro_rules! spot_methods {
             /// # Ok::<(), spotlight::Error>(())
             /// ```
             pub fn power(&self) -> $F {
-                // (The power as `f64`: `emitted`.)
                 let power = self.power_in_type(self.emitted());
                 <$F as Real>::from_f64(power.reported())
             }

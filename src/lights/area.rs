@@ -643,10 +643,9 @@ impl<L: AreaSource> AreaLight<L> {
             });
         }
         let cos = dot(along, axis);
-        // The side POV-Ray lights, as a beam cut at its plane (the plane
-        // itself, s = 0, is lit only on the far side, where POV-Ray lights
-        // it too: a lightlet leaning back lights s <= 0 there, the beam
-        // s < 0).
+        // The side POV-Ray lights, as a beam cut at its plane. (A lightlet
+        // leaning back lights s <= 0 in POV-Ray; the reversed beam lights
+        // s < 0: only the plane itself differs, docs/area-lights.md.)
         let (axis, cos) = if cos > 0.0 {
             (along, cos)
         } else if cos < 0.0 {
@@ -776,7 +775,6 @@ impl<L: AreaSource> AreaLight<L> {
         // it is added, large enough that moving the light is nothing.
         const BLOCK: usize = 1024;
         let mut one = [L::Real::ZERO; BLOCK];
-        let mut two = [L::Real::ZERO; BLOCK];
         let count = self.count();
         for begin in (0..xs.len()).step_by(BLOCK) {
             let end = (begin + BLOCK).min(xs.len());
@@ -797,18 +795,19 @@ impl<L: AreaSource> AreaLight<L> {
                 let Some(beam) = self.beam(lightlet) else {
                     continue;
                 };
-                self.light.beam_soa(lightlet, beam.axis, x, y, z, one);
-                if beam.two_sided {
-                    // The beam behind: the two light disjoint sides, so one
-                    // of each pair is 0.
-                    let (back, rest) = (beam.axis.map(|c| -c), &mut two[..end - begin]);
-                    self.light.beam_soa(lightlet, back, x, y, z, rest);
-                    for (f, &b) in one.iter_mut().zip(rest.iter()) {
-                        *f = *f + b;
+                // A two-sided beam adds the one behind: the two light
+                // disjoint sides, so this is `intensity`'s sum bit for bit.
+                let back = beam.axis.map(|c| -c);
+                let sides: &[[f64; 3]] = if beam.two_sided {
+                    &[beam.axis, back]
+                } else {
+                    &[beam.axis]
+                };
+                for &axis in sides {
+                    self.light.beam_soa(lightlet, axis, x, y, z, one);
+                    for (s, &a) in sum.iter_mut().zip(one.iter()) {
+                        *s = *s + beam.factor * a;
                     }
-                }
-                for (s, &a) in sum.iter_mut().zip(one.iter()) {
-                    *s = *s + beam.factor * a;
                 }
             }
             for s in sum.iter_mut() {

@@ -65,7 +65,6 @@ macro_rules! cylinder_light {
                 true
             }
 
-
             /// Where the light comes from, for shading: the reversed axis.
             #[cfg(feature = "std")]
             pub(crate) fn towards(&self) -> crate::batch::kernel::Towards<$F> {

@@ -128,8 +128,6 @@ macro_rules! point_light {
                 glam::$V::from_array(self.model.axis)
             }
 
-
-
             /// The light's model in `f64`, as the robust path has it.
             pub(crate) fn exact_model(&self) -> &PointModel<f64> {
                 &self.exact

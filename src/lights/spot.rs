@@ -77,8 +77,6 @@ macro_rules! spot_light {
                 self.given.options.parallel
             }
 
-
-
             /// The attenuation as a function of the cosine of the angle
             /// from the axis, in `[0, 1]`, without fade: 0 for
             /// `cos_theta <= 0` and NaN, and cosines above 1 count as 1.
