@@ -50,6 +50,17 @@ fn beyond_squares(v: [f64; 3], radius: f64) -> bool {
     !(v.iter().all(|c| libm::fabs(*c) <= UNTESTED) && radius <= UNTESTED)
 }
 
+/// `UNTESTED²`, `2^1000`: an offset whose squared length is at most this
+/// has every component within [`UNTESTED`].
+const UNTESTED2: f64 = UNTESTED * UNTESTED;
+
+/// Whether a ball test's offset of squared length `dist2` (overflowed to
+/// infinity, or NaN, past `f64`) or its `radius` is beyond [`UNTESTED`]:
+/// the offset's own square is the cheapest test of its components.
+fn ball_beyond_squares(dist2: f64, radius: f64) -> bool {
+    !(dist2 <= UNTESTED2 && radius <= UNTESTED)
+}
+
 /// Whether any corner of `d` is beyond [`UNTESTED`].
 fn box_beyond_squares(d: &Aabb) -> bool {
     beyond_squares(d.min, 0.0) || beyond_squares(d.max, 0.0)
@@ -172,11 +183,8 @@ pub(crate) fn reach_meets_box(r: &Reach, q: &Aabb) -> bool {
 /// group's lights into its tiles. Conservative.
 pub(crate) fn reach_meets_ball(r: &Reach, c: [f64; 3], radius: f64) -> bool {
     let v = [c[0] - r.apex[0], c[1] - r.apex[1], c[2] - r.apex[2]];
-    if beyond_squares(v, radius) {
-        return true;
-    }
     let dist2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    if dist2 <= radius * radius {
+    if ball_beyond_squares(dist2, radius) || dist2 <= radius * radius {
         return true;
     }
     let dist = libm::sqrt(dist2);
@@ -226,12 +234,10 @@ fn reach_meets_lanes<V: Lanes<Real = f64>>(r: &Reach, c: [V; 3], radius: V) -> u
     let k = v[0] * w0 + v[1] * w1 + v[2] * w2;
     let range = V::splat(r.range);
     let holds_apex = V::bitmask(dist2.le(radius * radius));
-    // Lanes beyond [`UNTESTED`] are kept untested, as in the scalar test.
-    let far = V::splat(UNTESTED);
-    let size = v
-        .iter()
-        .fold(radius, |m, &c| m.max(c).max(V::splat(0.0) - c));
-    let untested = !V::bitmask(size.le(far)) & ((1 << V::WIDTH) - 1);
+    // Lanes beyond [`UNTESTED`] are kept untested, as in the scalar test
+    // (`ball_beyond_squares`).
+    let tested = V::and(dist2.le(V::splat(UNTESTED2)), radius.le(V::splat(UNTESTED)));
+    let untested = !V::bitmask(tested) & ((1 << V::WIDTH) - 1);
     let reached = match r.shape {
         Shape::Cone { cos, sin, .. } => {
             let in_range = V::bitmask((dist - radius).le(range));
